@@ -1,0 +1,167 @@
+Info<< "Reading field p_rgh\n" << endl;
+volScalarField p_rgh
+(
+    IOobject
+    (
+        "p_rgh",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+#include "createPhi.H"
+
+Info<< "Reading transportProperties\n" << endl;
+immiscibleIncompressibleTwoPhaseMixture mixture(U, phi);
+
+volScalarField& alpha1(mixture.alpha1());
+volScalarField& alpha2(mixture.alpha2());
+
+const dimensionedScalar& rho1 = mixture.rho1();
+const dimensionedScalar& rho2 = mixture.rho2();
+
+// The granular phase is phase 1 and uses the mu(I) rheology
+const auto* granularModelPtr =
+    isA<viscosityModels::muI>(mixture.nuModel1())
+  ? &refCast<const viscosityModels::muI>(mixture.nuModel1())
+  : nullptr;
+
+if (!granularModelPtr)
+{
+    FatalIOErrorInFunction(mixture)
+        << "granularInterFoam needs the granular phase '"
+        << mixture.phase1Name() << "' (the first of 'phases') to use"
+        << " transportModel " << viscosityModels::muI::typeName
+        << ", not " << mixture.nuModel1().type()
+        << " in " << mixture.objectPath() << exit(FatalIOError);
+}
+
+volScalarField rho
+(
+    IOobject
+    (
+        "rho",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT
+    ),
+    alpha1*rho1 + alpha2*rho2
+);
+rho.oldTime();
+
+// Mass flux, set by the alpha equation
+surfaceScalarField rhoPhi
+(
+    IOobject
+    (
+        "rhoPhi",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    fvc::interpolate(rho)*phi
+);
+
+#include "readGravitationalAcceleration.H"
+#include "readhRef.H"
+
+Info<< "Reading granularProperties (optional)\n" << endl;
+IOdictionary granularProperties
+(
+    IOobject
+    (
+        "granularProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE
+    )
+);
+
+
+// Split of g: gSlope drives the flow as a body force, the rest is
+// hydrostatic (in gh and p_rgh)
+dimensionedVector gSlope("gSlope", g.dimensions(), Zero);
+if (granularProperties.isDict("slopeDriving"))
+{
+    const dictionary& slopeDict = granularProperties.subDict("slopeDriving");
+    vector dir(slopeDict.get<vector>("direction"));
+    if (mag(dir) < SMALL)
+    {
+        granularInput::fail
+        (
+            slopeDict, "direction", "slope direction must be a non-zero vector"
+        );
+    }
+    dir /= mag(dir);
+    gSlope.value() = (g.value() & dir)*dir;
+    Info<< "Slope driving: body force (rho - rho2)*" << gSlope.value()
+        << ", hydrostatic gravity " << (g.value() - gSlope.value()) << nl
+        << endl;
+}
+
+const dimensionedVector gHydrostatic("gHydrostatic", g - gSlope);
+
+// gh and ghf of the hydrostatic part of g, referenced to hRef
+const dimensionedScalar ghRef
+(
+    mag(gHydrostatic.value()) > SMALL
+  ? gHydrostatic & (cmptMag(gHydrostatic.value())/mag(gHydrostatic.value()))*hRef
+  : dimensionedScalar("ghRef", g.dimensions()*dimLength, 0)
+);
+volScalarField gh("gh", (gHydrostatic & mesh.C()) - ghRef);
+surfaceScalarField ghf("ghf", (gHydrostatic & mesh.Cf()) - ghRef);
+
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    p_rgh + rho*gh
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, p_rgh, pimple.dict(), pRefCell, pRefValue);
+
+if (p_rgh.needReference())
+{
+    p += dimensionedScalar
+    (
+        "p",
+        p.dimensions(),
+        pRefValue - getRefCellValue(p, pRefCell)
+    );
+    p_rgh = p - rho*gh;
+}
+
+mesh.setFluxRequired(p_rgh.name());
+mesh.setFluxRequired(alpha1.name());
+
+#include "createFvOptions.H"
+
+// The rheology now sees the solver's pressure
+mixture.correct();

@@ -1,0 +1,137 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+Application
+    granularInterFoam
+
+Group
+    grpMultiphaseSolvers
+
+Description
+    Incompressible two-phase VOF solver for dense granular flows (a granular
+    phase of mu(I) rheology under an ambient fluid, usually air).
+
+    - Interface capturing with MULES (OpenFOAM's VoF alpha equation), PIMPLE
+      pressure-velocity coupling, time step from the Courant limits.
+    - The granular phase uses the muI viscosityModel of libgranularRheology:
+      its viscosity is updated with the current velocity and pressure inside
+      every outer corrector (mixture.correct()).
+    - The viscous stress div(mu (grad U + grad U^T)) is treated so that the
+      viscosity does not limit the time step: the implicit Laplacian carries
+      stressImplicitFactor (default 2) times the viscosity, the excess is
+      removed explicitly. At convergence the stress is exact; the explicit
+      part never exceeds the implicit one, which keeps the update stable
+      however large the viscosity (granular viscosities reach etaMax in
+      static zones).
+    - Optional slope driving for layers periodic along the slope: the
+      component of g along slopeDirection is taken out of the hydrostatic
+      p_rgh formulation and applied as the body force (rho - rhoAmbient) g_t,
+      so that only the excess weight over the ambient fluid drives the flow
+      (the ambient's own along-slope weight is balanced, as by the
+      hydrostatic air of a laboratory). Without it a cyclic p_rgh absorbs
+      the along-slope weight and no mean flow develops.
+    - Every time step: granular volume, kinetic energy, max |U| of the
+      granular phase and rheology statistics (cap and pMin activity) on the
+      log and in postProcessing/granularDiagnostics/<startTime>/.
+
+Usage
+    Optional constant/granularProperties:
+    \verbatim
+    stressImplicitFactor  2;            // >= 1; 1 is interFoam's treatment
+    slopeDriving
+    {
+        direction       (1 0 0);        // along-slope unit vector
+    }
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "subCycle.H"
+#include "immiscibleIncompressibleTwoPhaseMixture.H"
+#include "muI.H"
+#include "CMULES.H"
+#include "EulerDdtScheme.H"
+#include "localEulerDdtScheme.H"
+#include "CrankNicolsonDdtScheme.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "OFstream.H"
+#include "granularInput.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Solver for dense granular flows of mu(I) rheology under an ambient"
+        " fluid: incompressible two-phase VOF with MULES and PIMPLE"
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createPimpleControl.H"
+    #include "createTimeControls.H"
+    #include "initContinuityErrs.H"
+    #include "createFields.H"
+    #include "createAlphaFluxes.H"
+    #include "createGranularControls.H"
+    #include "createGranularDiagnostics.H"
+
+    const bool LTS = false;
+
+    #include "CourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "alphaCourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        while (pimple.loop())
+        {
+            #include "alphaControls.H"
+            #include "alphaEqnSubCycle.H"
+
+            // The rheology sees the latest U and p of this outer corrector
+            mixture.correct();
+
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        #include "granularDiagnostics.H"
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,109 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+Class
+    Foam::frictionLaws::JopPouliquen
+
+Description
+    The local mu(I) friction law of Jop, Forterre & Pouliquen (Nature 2006),
+    GDR MiDi (EPJE 2004):
+    \f[
+        \mu(I) = \mu_s + \frac{\mu_2 - \mu_s}{I_0/I + 1}
+    \f]
+    rising from mus at rest to mu2 at large I. It is well posed only on a
+    bounded interval of I (Barker et al. JFM 2015); wellPosedRange() gives it.
+
+Usage
+    \verbatim
+    frictionLaw     JopPouliquen;
+    mus             0.382;      // tan(20.9 deg), glass beads
+    mu2             0.643;      // tan(32.76 deg), > mus
+    I0              0.279;      // > 0
+    \endverbatim
+
+SourceFiles
+    JopPouliquen.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef frictionLaws_JopPouliquen_H
+#define frictionLaws_JopPouliquen_H
+
+#include "frictionLaw.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace frictionLaws
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class JopPouliquen Declaration
+\*---------------------------------------------------------------------------*/
+
+class JopPouliquen
+:
+    public frictionLaw
+{
+    // Private Data
+
+        scalar mus_;
+        scalar mu2_;
+        scalar I0_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("JopPouliquen");
+
+
+    // Constructors
+
+        explicit JopPouliquen(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~JopPouliquen() = default;
+
+
+    // Member Functions
+
+        virtual scalar mu(const scalar I) const
+        {
+            return mus_ + (mu2_ - mus_)*I/(I0_ + I);
+        }
+
+        virtual scalar dmudI(const scalar I) const
+        {
+            return (mu2_ - mus_)*I0_/sqr(I0_ + I);
+        }
+
+        virtual scalar staticFriction() const
+        {
+            return mus_;
+        }
+
+        virtual void mu(const scalarField& I, scalarField& result) const;
+
+        virtual void read(const dictionary& dict);
+
+        virtual void write(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace frictionLaws
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

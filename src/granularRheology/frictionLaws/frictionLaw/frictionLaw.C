@@ -1,0 +1,182 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+\*---------------------------------------------------------------------------*/
+
+#include "frictionLaw.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(frictionLaw, 0);
+    defineRunTimeSelectionTable(frictionLaw, dictionary);
+}
+
+
+// * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::frictionLaw> Foam::frictionLaw::New
+(
+    const dictionary& dict
+)
+{
+    if (!dict.found("frictionLaw", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing keyword 'frictionLaw' in dictionary " << dict.name()
+            << nl << "    Valid frictionLaw types: "
+            << dictionaryConstructorTablePtr_->sortedToc()
+            << exit(FatalIOError);
+    }
+
+    const word lawType(dict.get<word>("frictionLaw"));
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(lawType);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict,
+            "frictionLaw",
+            lawType,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    return autoPtr<frictionLaw>(cstrIter()(dict));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::frictionLaw::mu(const scalarField& I, scalarField& result) const
+{
+    forAll(I, i)
+    {
+        result[i] = mu(I[i]);
+    }
+}
+
+
+Foam::scalar Foam::frictionLaw::wellPosedness
+(
+    const scalar I,
+    const scalar mu,
+    const scalar dmudI
+)
+{
+    const scalar X = I*dmudI/mu;
+    return 4*sqr(X) - 4*X + sqr(mu)*sqr(1 - 0.5*X);
+}
+
+
+Foam::scalar Foam::frictionLaw::wellPosedness(const scalar I) const
+{
+    return wellPosedness(I, mu(I), dmudI(I));
+}
+
+
+namespace Foam
+{
+
+//- Bisection on [a, b] for the sign change of f; f(a), f(b) differ in sign
+template<class Function>
+static scalar bisectLog(const Function& f, scalar a, scalar b)
+{
+    const bool negA = f(a) < 0;
+    for (label iter = 0; iter < 200 && (b - a) > 1e-15*b; ++iter)
+    {
+        const scalar m = sqrt(a*b);
+        if ((f(m) < 0) == negA)
+        {
+            a = m;
+        }
+        else
+        {
+            b = m;
+        }
+    }
+    return sqrt(a*b);
+}
+
+// Logarithmic scan: 40 points a decade over [1e-12, 1e6]
+static const scalar scanMin = 1e-12;
+static const label scanPoints = 721;
+static const scalar scanRatio = pow(10.0, 18.0/(scanPoints - 1));
+
+} // End namespace Foam
+
+
+Foam::scalar Foam::frictionLaw::inertialNumber(const scalar muValue) const
+{
+    const auto f = [this, muValue](scalar I) { return mu(I) - muValue; };
+
+    scalar a = scanMin;
+    for (label i = 1; i < scanPoints; ++i)
+    {
+        const scalar b = a*scanRatio;
+        if ((f(a) < 0) != (f(b) < 0))
+        {
+            return bisectLog(f, a, b);
+        }
+        a = b;
+    }
+    return -1;
+}
+
+
+Foam::Pair<Foam::scalar> Foam::frictionLaw::negativeInterval
+(
+    const std::function<scalar(scalar)>& C
+)
+{
+    Pair<scalar> bounds(0, 0);
+    bool inside = C(scanMin) < 0;
+
+    scalar a = scanMin;
+    for (label i = 1; i < scanPoints; ++i)
+    {
+        const scalar b = a*scanRatio;
+        const bool negB = C(b) < 0;
+        if (negB != inside)
+        {
+            const scalar root = bisectLog(C, a, b);
+            if (negB)
+            {
+                bounds.first() = root;
+                inside = true;
+            }
+            else
+            {
+                bounds.second() = root;
+                return bounds;
+            }
+        }
+        a = b;
+    }
+
+    if (inside)
+    {
+        bounds.second() = GREAT;
+    }
+    return bounds;
+}
+
+
+Foam::Pair<Foam::scalar> Foam::frictionLaw::wellPosedRange() const
+{
+    return negativeInterval
+    (
+        [this](scalar I) { return wellPosedness(I); }
+    );
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,1 @@
+"""Validation harness of granularInterFoam."""
