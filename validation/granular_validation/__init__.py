@@ -1,1 +1,14 @@
-"""Validation harness of granularInterFoam."""
+"""Validation harness of granularInterFoam.
+
+Modules (import them explicitly; ``plots`` pulls in matplotlib):
+
+* :mod:`granular_validation.analytic` -- mu(I) laws, well-posedness, Bagnold flow, flow rule,
+  confined heap flow (design.md §1.1-1.4);
+* :mod:`granular_validation.foamio` -- readers of OpenFOAM ``sets`` and ``.dat`` outputs;
+* :mod:`granular_validation.compare` -- error norms and observed convergence orders;
+* :mod:`granular_validation.steady` -- steady-state detection of time series;
+* :mod:`granular_validation.plots` -- PNG figures (Agg);
+* :mod:`granular_validation.report` -- markdown reports.
+"""
+
+__version__ = "0.1.0"

@@ -248,7 +248,8 @@ def barker_gray_constants(
         lambda i: mu_extended(i, mus, mu2, I0, mu_inf),
         lambda i: dmu_extended(i, mus, mu2, I0, mu_inf),
     )[0]
-    A_minus = I1N * math.exp(alpha * (I0 + I1N) ** 2 / (mus * I0 + mu2 * I1N + mu_inf * I1N**2) ** 2)
+    mu_1N = (mus * I0 + mu2 * I1N + mu_inf * I1N**2) / (I0 + I1N)
+    A_minus = I1N * math.exp(alpha / mu_1N**2)
     return I1N, A_minus
 
 
@@ -269,7 +270,7 @@ def mu_barker_gray(
     """
     i = _nonnegative(I, "I")
     high = np.asarray(mu_extended(i, mus, mu2, I0, mu_inf))
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore"):  # unused where i >= I1N
         low = np.sqrt(alpha / np.log(A_minus / i))
     return _out(np.where(i >= I1N, high, low))
 
@@ -337,10 +338,15 @@ def inverse_mu_extended(
 class FrictionLaw(Protocol):
     """What the heap-flow and slope solutions need from a friction law."""
 
-    #: mu(0): friction below which nothing flows (a Drucker-Prager yield).
-    mu_static: float
-    #: friction values where the inverse I(mu) is not smooth (quadrature breakpoints).
-    mu_breakpoints: tuple[float, ...]
+    @property
+    def mu_static(self) -> float:
+        """mu(0): friction below which nothing flows (a Drucker-Prager yield)."""
+        ...
+
+    @property
+    def mu_breakpoints(self) -> tuple[float, ...]:
+        """Friction values where the inverse I(mu) is not smooth (quadrature breakpoints)."""
+        ...
 
     def mu(self, I: npt.ArrayLike) -> FloatOrArray: ...
 
@@ -418,7 +424,8 @@ class BarkerGrayLaw:
         return dmu_barker_gray(I, *self._params)
 
     def inverse(self, mu: npt.ArrayLike) -> FloatOrArray:
-        """``I = A_minus exp(-alpha / mu^2)`` below ``mu(I1N)``, :func:`inverse_mu_extended` above."""
+        """``I = A_minus exp(-alpha / mu^2)`` below ``mu(I1N)``,
+        :func:`inverse_mu_extended` above."""
         m = _nonnegative(mu, "mu")
         upper = np.maximum(m, self.mu_1N)  # keeps the unused branch in its domain
         high = np.asarray(inverse_mu_extended(upper, self.mus, self.mu2, self.I0, self.mu_inf))
@@ -431,7 +438,10 @@ def invert_friction_law(
     mu: ScalarFunction, target: float, I_min: float = 1e-14, I_max: float = 1e8
 ) -> float:
     """Solve ``mu(I) = target`` for a monotonically increasing law by bisection in log I."""
-    return _log_bisect(lambda i: float(mu(i)) - target, I_min, I_max)
+    try:
+        return _log_bisect(lambda i: float(mu(i)) - target, I_min, I_max)
+    except ValueError as err:
+        raise ValueError(f"no I in [{I_min}, {I_max}] with mu(I) = {target}: {err}") from err
 
 
 # --------------------------------------------------------------------------------------
@@ -486,25 +496,27 @@ def _depth_coordinate(z: npt.ArrayLike, h: npt.ArrayLike) -> tuple[FloatArray, F
 
 
 def bagnold_pressure(
-    z: npt.ArrayLike, h: float, theta: float, rho_s: float, phi: float, g: float,
+    z: npt.ArrayLike, h: npt.ArrayLike, theta: float, rho_s: float, phi: float, g: float,
     rho_ambient: float = 0.0,
 ) -> FloatOrArray:
-    """Grain pressure of the steady layer: ``p = (phi rho_s - rho_ambient) g cos(theta) (h - z)``."""
+    """Grain pressure of the steady layer:
+    ``p = (phi rho_s - rho_ambient) g cos(theta) (h - z)``."""
     zz, hh = _depth_coordinate(z, h)
     return _out(buoyant_density(rho_s, phi, rho_ambient) * g * math.cos(theta) * (hh - zz))
 
 
 def bagnold_shear_stress(
-    z: npt.ArrayLike, h: float, theta: float, rho_s: float, phi: float, g: float,
+    z: npt.ArrayLike, h: npt.ArrayLike, theta: float, rho_s: float, phi: float, g: float,
     rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """Shear stress of the steady layer: ``tau = (phi rho_s - rho_ambient) g sin(theta) (h - z)``,
     so that ``tau / p = tan(theta)`` everywhere."""
-    return _out(np.asarray(bagnold_pressure(z, h, theta, rho_s, phi, g, rho_ambient)) * math.tan(theta))
+    p = np.asarray(bagnold_pressure(z, h, theta, rho_s, phi, g, rho_ambient))
+    return _out(p * math.tan(theta))
 
 
 def bagnold_shear_rate(
-    z: npt.ArrayLike, h: float, theta: float, d: float, rho_s: float, phi: float, g: float,
+    z: npt.ArrayLike, h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float, g: float,
     I_theta: float, rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """``du/dz = I_theta sqrt(p(z) / rho_s) / d`` with ``p`` from :func:`bagnold_pressure`."""
@@ -513,7 +525,7 @@ def bagnold_shear_rate(
 
 
 def bagnold_velocity(
-    z: npt.ArrayLike, h: float, theta: float, d: float, rho_s: float, phi: float, g: float,
+    z: npt.ArrayLike, h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float, g: float,
     I_theta: float, rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """Bagnold velocity profile (no slip at z = 0, free surface at z = h), design.md §1.2.
@@ -589,7 +601,7 @@ def bagnold_froude(
     h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float, g: float,
     I_theta: float, rho_ambient: float = 0.0, slope_normal: bool = False,
 ) -> FloatOrArray:
-    """Froude number of the Bagnold solution, :func:`froude_number` of :func:`bagnold_mean_velocity`.
+    """Froude number of the Bagnold solution (:func:`froude_number` of the mean velocity).
 
     ``Fr = (2/5) (I_theta / d) h sqrt((phi rho_s - rho_ambient)/rho_s cos(theta))`` for the
     default convention (``sqrt(cos theta)`` dropped when ``slope_normal``).
@@ -601,7 +613,7 @@ def bagnold_froude(
 def equivalent_I0(
     beta: float, d: float, L: float, phi: float, theta: float, slope_normal: bool = False
 ) -> float:
-    """I0 for which the Bagnold solution reproduces the flow rule (Jop et al. JFM 2005; design.md §1.3).
+    """I0 with which the Bagnold solution reproduces the flow rule (Jop et al. JFM 2005, §1.3).
 
     With ``mus = tan theta1`` and ``mu2 = tan theta2``, ``I_theta = I0 L / hstop`` and the
     Bagnold ``u_mean / sqrt(g h) = (2/5)(I_theta/d) h sqrt(phi cos theta)``; equating it with
@@ -649,7 +661,7 @@ def ssh_shear_rate(
     y: npt.ArrayLike, W: float, theta: float, muw: float, law: FrictionLaw, d: float,
     rho_s: float, phi: float, g: float, rho_ambient: float = 0.0,
 ) -> FloatOrArray:
-    """``|du/dy| = I(y) sqrt(p / rho_s) / d`` with ``p = (phi rho_s - rho_ambient) g cos(theta) y``."""
+    """``|du/dy| = I(y) sqrt(p / rho_s) / d``, ``p = (phi rho_s - rho_ambient) g cos(theta) y``."""
     yy = _nonnegative(y, "y")
     p = buoyant_density(rho_s, phi, rho_ambient) * g * math.cos(theta) * yy
     return shear_rate_from_inertial_number(ssh_inertial_number(yy, W, theta, muw, law), p, d, rho_s)

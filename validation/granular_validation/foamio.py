@@ -78,8 +78,8 @@ def time_dirs(case: PathLike) -> list[str]:
     root = Path(case)
     if not root.is_dir():
         raise FoamOutputError(f"folder not found: {root}")
-    names = [p.name for p in root.iterdir() if p.is_dir() and _time_value(p.name) is not None]
-    return sorted(names, key=lambda n: _time_value(n) or 0.0)
+    values = {p.name: _time_value(p.name) for p in root.iterdir() if p.is_dir()}
+    return sorted((n for n, v in values.items() if v is not None), key=lambda n: values[n] or 0.0)
 
 
 def latest_time(case: PathLike) -> str:
@@ -96,8 +96,7 @@ def _time_dir(parent: Path, time: float | str | None) -> Path:
         return parent / latest_time(parent)
     wanted = _time_value(str(time))
     for name in time_dirs(parent):
-        if wanted is not None and math.isclose(_time_value(name) or 0.0, wanted, rel_tol=1e-12,
-                                               abs_tol=1e-300):
+        if wanted is not None and math.isclose(_time_value(name) or 0.0, wanted, rel_tol=1e-12):
             return parent / name
     raise FoamOutputError(f"time {time} not found in {parent} (have {time_dirs(parent)})")
 
@@ -317,7 +316,8 @@ def _join_set(files: list[_SetFile]) -> pd.DataFrame:
     for other in files[1:]:
         where = f"{first.path} and {other.path}"
         if other.coords != first.coords:
-            raise FoamOutputError(f"different coordinate columns {first.coords} / {other.coords} in {where}")
+            raise FoamOutputError(
+                f"different coordinate columns {first.coords} / {other.coords} in {where}")
         if other.data.shape[0] != first.data.shape[0]:
             raise FoamOutputError(f"different numbers of samples ({first.data.shape[0]}, "
                                   f"{other.data.shape[0]}) in {where}")
@@ -393,7 +393,7 @@ def _dat_header(comment: str) -> list[str]:
 
 
 def read_dat(path: PathLike, allow_empty: bool = False) -> pd.DataFrame:
-    """Read a function-object ``.dat`` file (e.g. ``postProcessing/volFieldValue1/0/volFieldValue.dat``).
+    """Read a function-object ``.dat`` file, e.g. ``postProcessing/<name>/0/volFieldValue.dat``.
 
     Lines starting with ``#`` are comments; the last comment line before the data holds
     the column names (tab separated in v1912, whitespace accepted).  A value ``(a b c)``
@@ -423,8 +423,9 @@ def read_dat(path: PathLike, allow_empty: bool = False) -> pd.DataFrame:
     shape = _shape(rows[0])
     for tokens, lineno in zip(rows, linenos):
         if _shape(tokens) != shape:
-            raise FoamOutputError(f"{path}:{lineno}: {len(tokens)} values with layout {_shape(tokens)}, "
-                                  f"expected {shape} (truncated or corrupt file)")
+            raise FoamOutputError(
+                f"{path}:{lineno}: {len(tokens)} values with layout {_shape(tokens)}, "
+                f"expected {shape} (truncated or corrupt file)")
     n_scalar = sum(max(n, 1) for n in shape)
     if len(header) == len(shape):
         columns = [c for name, n in zip(header, shape)

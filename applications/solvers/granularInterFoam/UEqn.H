@@ -1,7 +1,13 @@
 // Momentum of the mixture. Viscous stress div(mu (grad U + grad U^T)):
 // Laplacian with stressImplicitFactor*mu implicit, the excess explicit
 // (see the solver's Description), transpose part explicit.
-const surfaceScalarField muf(mixture.muf());
+const surfaceScalarField muf
+(
+    "muf",
+    harmonicViscosity
+  ? 1.0/fvc::interpolate(1.0/mixture.mu())
+  : fvc::interpolate(mixture.mu())
+);
 
 const volTensorField gradU(fvc::grad(U));
 

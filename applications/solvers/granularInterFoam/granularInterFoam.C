@@ -21,12 +21,13 @@ Description
       its viscosity is updated with the current velocity and pressure inside
       every outer corrector (mixture.correct()).
     - The viscous stress div(mu (grad U + grad U^T)) is treated so that the
-      viscosity does not limit the time step: the implicit Laplacian carries
-      stressImplicitFactor (default 2) times the viscosity, the excess is
-      removed explicitly. At convergence the stress is exact; the explicit
-      part never exceeds the implicit one, which keeps the update stable
-      however large the viscosity (granular viscosities reach etaMax in
-      static zones).
+      viscosity need not limit the time step: the implicit Laplacian carries
+      stressImplicitFactor (default 1, interFoam's treatment) times the
+      viscosity, the excess is removed explicitly, the transpose part is
+      explicit. At steady state the stress is exact for any factor. A factor
+      2 damps every mode of a frozen-viscosity linear analysis but was seen
+      to smear the free surface during the start-up of the inclined plane:
+      it is offered for experiments, not as the default.
     - Optional slope driving for layers periodic along the slope: the
       component of g along slopeDirection is taken out of the hydrostatic
       p_rgh formulation and applied as the body force (rho - rhoAmbient) g_t,
@@ -41,7 +42,8 @@ Description
 Usage
     Optional constant/granularProperties:
     \verbatim
-    stressImplicitFactor  2;            // >= 1; 1 is interFoam's treatment
+    stressImplicitFactor  1;            // [1, 100]
+    viscosityInterpolation linear;      // or harmonic
     slopeDriving
     {
         direction       (1 0 0);        // along-slope unit vector

@@ -1,0 +1,161 @@
+"""PNG figures of the validation cases (matplotlib, Agg canvas, no pyplot global state).
+
+Each function writes one PNG and returns its path.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+import numpy.typing as npt
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.ticker import NullLocator
+
+PathLike = str | os.PathLike[str]
+#: An exact profile: values at the numeric points, (z, values) on its own grid, or f(z).
+ExactProfile = (npt.ArrayLike | tuple[npt.ArrayLike, npt.ArrayLike]
+                | Callable[[np.ndarray], npt.ArrayLike])
+Series = tuple[npt.ArrayLike, npt.ArrayLike]
+
+
+def _figure(n_panels: int = 1, width: float = 5.0,
+            height: float = 4.0) -> tuple[Figure, list[Axes]]:
+    fig = Figure(figsize=(width * n_panels, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, n_panels, squeeze=False)[0]
+    return fig, list(axes)
+
+
+def _save(fig: Figure, path: PathLike, dpi: int = 120) -> Path:
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=dpi, format="png")
+    return out
+
+
+def _exact_curve(z: np.ndarray, exact: ExactProfile) -> tuple[np.ndarray, np.ndarray]:
+    if callable(exact):
+        zz = np.linspace(z.min(), z.max(), 400)
+        return zz, np.asarray(exact(zz), dtype=float)
+    if isinstance(exact, tuple) and len(exact) == 2:
+        return np.asarray(exact[0], dtype=float), np.asarray(exact[1], dtype=float)
+    values = np.asarray(exact, dtype=float)
+    if values.shape != z.shape:
+        raise ValueError(f"exact profile has shape {values.shape}, z has {z.shape}")
+    return z, values
+
+
+def plot_profiles(z: npt.ArrayLike, numeric: Mapping[str, npt.ArrayLike],
+                  exact: Mapping[str, ExactProfile], path: PathLike, title: str = "",
+                  z_label: str = "z") -> Path:
+    """Profiles across the depth, one panel per quantity (e.g. u, I, p).
+
+    Numerical values as markers, the analytic solution as a line; the quantity is on the
+    horizontal axis and ``z`` vertical.  Quantities in ``exact`` but not in ``numeric``
+    (or vice versa) get a panel with only what exists.
+    """
+    zn = np.asarray(z, dtype=float)
+    names = list(dict.fromkeys([*numeric, *exact]))
+    if not names:
+        raise ValueError("nothing to plot")
+    fig, axes = _figure(len(names), width=3.6)
+    for ax, name in zip(axes, names):
+        if name in exact:
+            ze, ve = _exact_curve(zn, exact[name])
+            ax.plot(ve, ze, "-", color="k", lw=1.2, label="analytic")
+        if name in numeric:
+            ax.plot(np.asarray(numeric[name], dtype=float), zn, "o", ms=3.5, mfc="none",
+                    color="C0", label="numeric")
+        ax.set_xlabel(name)
+        ax.set_ylabel(z_label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="best", fontsize="small")
+    if title:
+        fig.suptitle(title)
+    return _save(fig, path)
+
+
+def plot_convergence(N: npt.ArrayLike, errors: npt.ArrayLike, path: PathLike,
+                     reference_orders: Sequence[float] = (1, 2),
+                     extra_series: Mapping[str, Series] | None = None,
+                     title: str = "", label: str = "granularInterFoam",
+                     ylabel: str = "relative L2 error") -> Path:
+    """Log-log error against resolution, with slopes ``N^-p`` through the first point.
+
+    ``extra_series``: other results, e.g. ``{"Gerris": ([8, 16, 32, 64],
+    [3.6e-2, 1.2e-2, 3.3e-3, 8.7e-4])}``.
+    """
+    n, e = np.asarray(N, dtype=float), np.asarray(errors, dtype=float)
+    fig, (ax,) = _figure()
+    ax.loglog(n, e, "o-", label=label)
+    for k, (name, (n2, e2)) in enumerate((extra_series or {}).items()):
+        ax.loglog(np.asarray(n2, float), np.asarray(e2, float), "s--", label=name,
+                  color=f"C{k + 1}")
+    span = np.array([n.min(), n.max()])
+    for p in reference_orders:
+        ax.loglog(span, e[np.argmin(n)] * (span / span[0]) ** (-p), ":", color="grey", lw=1)
+        ax.annotate(f"order {p:g}", (span[1], e[np.argmin(n)] * (span[1] / span[0]) ** (-p)),
+                    fontsize="small", color="grey")
+    ticks = sorted({float(v) for v in n} | {float(v) for _, (n2, _) in (extra_series or {}).items()
+                                            for v in np.asarray(n2, float)})
+    ax.set_xticks(ticks, [f"{v:g}" for v in ticks])
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.set_xlabel("cells across the layer N")
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize="small")
+    if title:
+        ax.set_title(title)
+    return _save(fig, path)
+
+
+def plot_flow_rule(h_over_hstop: npt.ArrayLike, froude: npt.ArrayLike, path: PathLike,
+                   beta: float = 0.136, bagnold: Series | None = None, title: str = "",
+                   froude_label: str = r"$\bar u/\sqrt{gh}$") -> Path:
+    """Froude number against ``h / hstop``: simulated points, the Bagnold prediction of the
+    local rheology (a curve ``(h/hstop, Fr)``) and Pouliquen's rule ``Fr = beta h / hstop``."""
+    x, fr = np.asarray(h_over_hstop, dtype=float), np.asarray(froude, dtype=float)
+    fig, (ax,) = _figure()
+    xmax = 1.1 * float(max(x.max(), np.max(bagnold[0]) if bagnold is not None else 0.0))
+    line = np.array([0.0, xmax])
+    ax.plot(line, beta * line, "-", color="k",
+            label=rf"Pouliquen $\beta h/h_{{stop}}$, $\beta$={beta:g}")
+    if bagnold is not None:
+        ax.plot(np.asarray(bagnold[0], float), np.asarray(bagnold[1], float), "--", color="C1",
+                label="Bagnold, local $\\mu(I)$")
+    ax.plot(x, fr, "o", color="C0", label="simulation")
+    ax.set_xlabel(r"$h/h_{stop}(\theta)$")
+    ax.set_ylabel(froude_label)
+    ax.set_xlim(0, xmax)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    if title:
+        ax.set_title(title)
+    return _save(fig, path)
+
+
+def plot_time_series(times: npt.ArrayLike, series: Mapping[str, npt.ArrayLike], path: PathLike,
+                     title: str = "", ylabel: str = "", logy: bool = False,
+                     vlines: Mapping[str, float] | None = None) -> Path:
+    """Quantities against time; ``vlines`` marks instants, e.g. ``{"steady (0.1%)": 4.0}``."""
+    t = np.asarray(times, dtype=float)
+    fig, (ax,) = _figure(width=6.0)
+    for name, values in series.items():
+        ax.plot(t, np.asarray(values, dtype=float), "-", label=name)
+    for k, (name, at) in enumerate((vlines or {}).items()):
+        ax.axvline(at, ls="--", color=f"C{k + len(series)}", label=name)
+    if logy:
+        ax.set_yscale("log")
+    ax.set_xlabel("t")
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    if title:
+        ax.set_title(title)
+    return _save(fig, path)
