@@ -1,22 +1,24 @@
 // Momentum of the mixture. Viscous stress div(mu (grad U + grad U^T)):
 // Laplacian with stressImplicitFactor*mu implicit, the excess explicit
 // (see the solver's Description), transpose part explicit.
+const volScalarField mu(mixture.mu());
+
 const surfaceScalarField muf
 (
     "muf",
-    harmonicViscosity
-  ? 1.0/fvc::interpolate(1.0/mixture.mu())
-  : fvc::interpolate(mixture.mu())
+    harmonicViscosity ? 1.0/fvc::interpolate(1.0/mu) : fvc::interpolate(mu)
 );
-
-const volTensorField gradU(fvc::grad(U));
 
 fvVectorMatrix UEqn
 (
     fvm::ddt(rho, U) + fvm::div(rhoPhi, U)
   - fvm::laplacian(stressImplicitFactor*muf, U)
   + fvc::laplacian((stressImplicitFactor - 1)*muf, U)
-  - fvc::div(muf*(mesh.Sf() & fvc::interpolate(dev2(T(gradU)))))
+  - fvc::div
+    (
+        mu*dev2(T(fvc::grad(U))),
+        "div(((rho*nuEff)*dev2(T(grad(U)))))"     // interFoam's scheme name
+    )
  ==
     fvOptions(rho, U)
 );
