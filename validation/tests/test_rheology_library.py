@@ -1,0 +1,26 @@
+"""The rheology library against closed forms (applications/test/granularRheology)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from conftest import TEST_CASES, copy_case, run, set_entry
+
+# Each check of Test-granularRheology compares with a closed form to 1e-10
+# relative (or the stated tolerance of the Barker-Gray constants); 56 checks
+N_CHECKS = 55
+
+
+@pytest.mark.parametrize("regularisation", ["cap", "ChauchatMedale"])
+def test_closed_forms(tmp_path: Path, regularisation: str) -> None:
+    case = copy_case(TEST_CASES / "rheologyTest", tmp_path / "rheologyTest")
+    run(["blockMesh"], cwd=case)
+    set_entry(case, "constant/rheologyTest", "rheology.regularisation", regularisation)
+    proc = run(["Test-granularRheology"], cwd=case, check=False)
+    lines = proc.stdout.splitlines()
+    failed = [line for line in lines if line.startswith("FAIL")]
+    passed = [line for line in lines if line.startswith("PASS")]
+    assert proc.returncode == 0 and not failed, "\n".join(failed) or proc.stdout[-2000:]
+    assert len(passed) == N_CHECKS
