@@ -8,7 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "frictionLaw.H"
-#include "error.H"
+#include "granularInputSelect.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -26,31 +26,7 @@ Foam::autoPtr<Foam::frictionLaw> Foam::frictionLaw::New
     const dictionary& dict
 )
 {
-    if (!dict.found("frictionLaw", keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Missing keyword 'frictionLaw' in dictionary " << dict.name()
-            << nl << "    Valid frictionLaw types: "
-            << dictionaryConstructorTablePtr_->sortedToc()
-            << exit(FatalIOError);
-    }
-
-    const word lawType(dict.get<word>("frictionLaw"));
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(lawType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "frictionLaw",
-            lawType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<frictionLaw>(cstrIter()(dict));
+    return granularInput::select<frictionLaw>(dict, "frictionLaw");
 }
 
 

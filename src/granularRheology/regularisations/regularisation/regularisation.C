@@ -8,7 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "regularisation.H"
-#include "error.H"
+#include "granularInputSelect.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -26,31 +26,7 @@ Foam::autoPtr<Foam::regularisation> Foam::regularisation::New
     const dictionary& dict
 )
 {
-    if (!dict.found("regularisation", keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Missing keyword 'regularisation' in dictionary "
-            << dict.name() << nl << "    Valid regularisation types: "
-            << dictionaryConstructorTablePtr_->sortedToc()
-            << exit(FatalIOError);
-    }
-
-    const word regType(dict.get<word>("regularisation"));
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(regType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "regularisation",
-            regType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<regularisation>(cstrIter()(dict));
+    return granularInput::select<regularisation>(dict, "regularisation");
 }
 
 
