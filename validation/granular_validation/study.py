@@ -1,0 +1,71 @@
+"""Run copies of a tutorial with changed caseSettings through PyFoam, in parallel.
+
+The building block of the parameter studies in ``scripts/``: each variant is a
+fresh copy of the tutorial (never the tracked folder), meshed, initialised and
+run with PyFoam's BasicRunner; a failed solver run raises with its log.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .foamio import FoamOutputError
+
+_IGNORE = shutil.ignore_patterns("0", "[1-9]*", "0.[0-9]*", "processor*", "postProcessing",
+                                 "log.*", "validation", "polyMesh")
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One run: a name and the caseSettings entries it changes."""
+
+    name: str
+    settings: dict[str, str] = field(default_factory=dict)
+
+
+def prepare(tutorial: Path, case: Path, settings: dict[str, str]) -> Path:
+    """Copy ``tutorial`` to ``case`` (which must not exist), set entries, mesh, initialise."""
+    if case.exists():
+        raise FileExistsError(f"{case} exists: studies never overwrite a case")
+    shutil.copytree(tutorial, case, ignore=_IGNORE)
+    shutil.copytree(case / "0.orig", case / "0")
+    for key, value in settings.items():
+        subprocess.run(["foamDictionary", "-entry", key, "-set", str(value),
+                        "system/caseSettings"], cwd=case, check=True, capture_output=True)
+    for app in ("blockMesh", "setFields"):
+        if app == "setFields" and not (case / "system" / "setFieldsDict").is_file():
+            continue
+        with open(case / f"log.{app}", "w") as log:
+            subprocess.run([app], cwd=case, check=True, stdout=log, stderr=subprocess.STDOUT)
+    return case
+
+
+def run_solver(case: Path, solver: str = "granularInterFoam") -> Path:
+    """Run ``solver`` in ``case`` with PyFoam's BasicRunner; raise if it failed."""
+    from PyFoam.Execution.BasicRunner import BasicRunner
+
+    runner = BasicRunner(argv=[solver, "-case", str(case)], silent=True, logname=f"log.{solver}",
+                         echoCommandLine=False)
+    runner.start()
+    if not runner.runOK() or runner.fatalError:
+        log = case / f"log.{solver}.logfile"
+        tail = log.read_text()[-2000:] if log.is_file() else ""
+        raise FoamOutputError(f"{solver} failed in {case}:\n{tail}")
+    return case
+
+
+def _run_one(args: tuple[Path, Path, Variant, str]) -> Path:
+    tutorial, root, variant, solver = args
+    return run_solver(prepare(tutorial, root / variant.name, variant.settings), solver)
+
+
+def run_variants(tutorial: Path, root: Path, variants: list[Variant], processes: int = 2,
+                 solver: str = "granularInterFoam") -> list[Path]:
+    """Run every variant in ``root/<name>`` on ``processes`` cores; cases in variant order."""
+    root.mkdir(parents=True, exist_ok=True)
+    with ProcessPoolExecutor(max_workers=processes) as pool:
+        return list(pool.map(_run_one, [(tutorial, root, v, solver) for v in variants]))
