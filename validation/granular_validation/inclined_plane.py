@@ -43,7 +43,12 @@ class InclinedPlaneResult:
 def bagnold_reference(settings: dict[str, float | str]) -> tuple[float, dict[str, float]]:
     """I_theta and the parameters of the analytic solution for these settings."""
     theta = math.radians(float(settings["theta"]))
-    law = analytic.JopLaw(float(settings["mus"]), float(settings["mu2"]), float(settings["I0"]))
+    coeffs = (float(settings["mus"]), float(settings["mu2"]), float(settings["I0"]))
+    law: analytic.FrictionLaw
+    if settings.get("frictionLaw", "JopPouliquen") == "BarkerGray":
+        law = analytic.BarkerGrayLaw(*coeffs, float(settings["muInf"]), float(settings["alphaBG"]))
+    else:
+        law = analytic.JopLaw(*coeffs)
     I_theta = analytic.inertial_number_on_slope(theta, law)
     params = dict(
         h=float(settings["h"]), theta=theta, d=float(settings["d"]),

@@ -1,18 +1,52 @@
-"""Coarse inclined plane: the steady profile against the Bagnold solution."""
+"""Coarse inclined plane (nz = 16, 6 s from rest) against the Bagnold solution."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from conftest import run
-from granular_validation import inclined_plane
+from granular_validation import foamio, inclined_plane
+
+COARSE = dict(nz=16, nzAir=4, endTime=6, writeInterval=6)
 
 
-@pytest.mark.parametrize("theta", [25])
-def test_bagnold_profile_coarse(tutorial, theta: float) -> None:
-    """nz = 16, 6 s from rest: relative L2 error of u(z) below 1%, p(z) below 1e-4."""
-    case = tutorial("inclinedPlane", theta=theta, nz=16, nzAir=4, endTime=6, writeInterval=6)
+@pytest.mark.parametrize(
+    "settings",
+    [
+        {"theta": 25},
+        {"theta": 25, "frictionLaw": "BarkerGray", "muInf": 0.05, "alphaBG": 1.9},
+    ],
+    ids=["JopPouliquen", "BarkerGray"],
+)
+def test_bagnold_profile_coarse(tutorial, settings: dict) -> None:
+    """Relative L2 error of u(z) below 1% (measured 5.1e-3, 4.9e-3), p(z) below 1e-4."""
+    case = tutorial("inclinedPlane", **COARSE, **settings)
     run(["granularInterFoam"], cwd=case)
     result, _ = inclined_plane.evaluate(case)
     assert result.u_l2 < 1e-2, result
     assert result.p_l2 < 1e-4, result
+
+
+def test_steady_profile_independent_of_etaMax(tutorial) -> None:
+    """etaMax 50 -> 5000 Pa s changes the steady u(z) by less than 1e-3 of u(h)."""
+    profiles = []
+    for eta_max in (50, 5000):
+        case = tutorial("inclinedPlane", **COARSE, etaMax=eta_max)
+        case = case.rename(case.parent / f"etaMax{eta_max}")
+        run(["granularInterFoam"], cwd=case)
+        profiles.append(foamio.read_sets(case, "profile")["U_0"].to_numpy())
+    low, high = profiles
+    assert np.max(np.abs(low - high)) < 1e-3 * np.max(np.abs(low))
+
+
+def test_accelerates_above_mu2(tutorial) -> None:
+    """tan(theta) > mu2 (35 deg): no steady state, the mean velocity keeps growing."""
+    case = tutorial("inclinedPlane", nz=16, nzAir=4, theta=35, endTime=2, writeInterval=1)
+    run(["granularInterFoam"], cwd=case)
+    history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    t = history["Time"].to_numpy()
+    energy = history["kineticEnergy"].to_numpy()
+    at = lambda time: energy[np.searchsorted(t, time)]  # noqa: E731
+    assert at(1.0) > 1.5 * at(0.5) and at(1.95) > 1.5 * at(1.0)
+    assert np.all(np.isfinite(energy))
