@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
@@ -56,7 +57,6 @@ def test_valid_input_is_read(meshed_case: Path) -> None:
 def test_bad_rheology_entry(meshed_case: Path, tmp_path: Path, what: str,
                             entries: dict[str, str | None], keyword: str) -> None:
     case = tmp_path / "case"
-    import shutil
     shutil.copytree(meshed_case, case)
     for key, value in entries.items():
         if value is None:

@@ -6,7 +6,6 @@ import re
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from conftest import run, set_entry
 from granular_validation import foamio
