@@ -15,7 +15,8 @@ from pathlib import Path
 
 from .foamio import FoamOutputError
 
-_IGNORE = shutil.ignore_patterns("0", "[1-9]*", "0.[0-9]*", "processor*", "postProcessing",
+#: What a copy of a case leaves out: the outputs of runs made in the source folder
+RUN_OUTPUTS = shutil.ignore_patterns("0", "[1-9]*", "0.[0-9]*", "processor*", "postProcessing",
                                  "log.*", "validation", "polyMesh")
 
 
@@ -31,8 +32,9 @@ def prepare(tutorial: Path, case: Path, settings: dict[str, str]) -> Path:
     """Copy ``tutorial`` to ``case`` (which must not exist), set entries, mesh, initialise."""
     if case.exists():
         raise FileExistsError(f"{case} exists: studies never overwrite a case")
-    shutil.copytree(tutorial, case, ignore=_IGNORE)
-    shutil.copytree(case / "0.orig", case / "0")
+    shutil.copytree(tutorial, case, ignore=RUN_OUTPUTS)
+    if (case / "0.orig").is_dir():
+        shutil.copytree(case / "0.orig", case / "0")
     for key, value in settings.items():
         subprocess.run(["foamDictionary", "-entry", key, "-set", str(value),
                         "system/caseSettings"], cwd=case, check=True, capture_output=True)

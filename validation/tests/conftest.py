@@ -13,9 +13,7 @@ PROJECT_DIR = Path(__file__).resolve().parents[2]
 TUTORIALS = PROJECT_DIR / "tutorials" / "granularInterFoam"
 TEST_CASES = Path(__file__).resolve().parent / "cases"
 
-# What a case copy leaves out: outputs of a run made in the tracked folder
-_IGNORE = shutil.ignore_patterns("0", "[1-9]*", "0.[0-9]*", "processor*", "postProcessing",
-                                 "log.*", "validation", "polyMesh")
+from granular_validation import study
 
 
 def run(cmd: list[str], cwd: Path, check: bool = True, timeout: float = 900) -> subprocess.CompletedProcess[str]:
@@ -40,7 +38,7 @@ def foam_environment() -> None:
 
 def copy_case(source: Path, destination: Path) -> Path:
     """Copy a case without its run outputs; restore 0.orig as 0."""
-    shutil.copytree(source, destination, ignore=_IGNORE)
+    shutil.copytree(source, destination, ignore=study.RUN_OUTPUTS)
     if (destination / "0.orig").is_dir():
         shutil.copytree(destination / "0.orig", destination / "0")
     return destination
@@ -54,12 +52,7 @@ def set_entry(case: Path, file: str, entry: str, value: str) -> None:
 @pytest.fixture
 def tutorial(tmp_path: Path):
     """Factory: a fresh copy of a tutorial, meshed and initialised."""
-    def make(name: str, **settings: str) -> Path:
-        case = copy_case(TUTORIALS / name, tmp_path / name)
-        for key, value in settings.items():
-            set_entry(case, "system/caseSettings", key, str(value))
-        run(["blockMesh"], cwd=case)
-        if (case / "system" / "setFieldsDict").is_file():
-            run(["setFields"], cwd=case)
-        return case
+    def make(name: str, **settings: object) -> Path:
+        return study.prepare(TUTORIALS / name, tmp_path / name,
+                             {key: str(value) for key, value in settings.items()})
     return make

@@ -147,16 +147,7 @@ label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, p_rgh, pimple.dict(), pRefCell, pRefValue);
 
-if (p_rgh.needReference())
-{
-    p += dimensionedScalar
-    (
-        "p",
-        p.dimensions(),
-        pRefValue - getRefCellValue(p, pRefCell)
-    );
-    p_rgh = p - rho*gh;
-}
+#include "setPressureReference.H"
 
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
