@@ -1,0 +1,102 @@
+"""Flow-rule study of the inclined plane: ``python -m granular_validation.flow_rule OUT``.
+
+Runs the tutorial (1D, nz = 16) over slope angles and depths with PyFoam on both
+cores, measures the steady depth-averaged velocity and plots the Froude number
+ū/sqrt(g h) against h/hstop(θ), with the Bagnold prediction of the local μ(I)
+rheology and Pouliquen's flow rule β h/hstop (design.md §1.3). The glass-bead
+constants give μs = tan θ1, μ2 = tan θ2, and I0 = 0.279 matches β = 0.136,
+L = 1.65 d at 25°: the local rheology reproduces the flow rule above hstop but
+flows at any depth, so it has no hstop.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import analytic, foamio, steady
+from .caseinfo import read_case_settings
+from .study import Variant, run_variants
+
+TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "granularInterFoam" / "inclinedPlane"
+THETA1, THETA2, BETA, L_OVER_D = math.radians(20.9), math.radians(32.76), 0.136, 1.65
+
+
+def variant(theta_deg: float, h_over_d: float, d: float, law: analytic.JopLaw) -> Variant:
+    """Settings of one run; endTime and maxDeltaT from the viscous time of the layer.
+
+    The settling time scales as h^{3/2} I_theta (≈ 4 s to 1e-3 at 25°, h = 20 d); the
+    start-up is stable for maxDeltaT ∝ Δz² I_theta / sqrt(h) (2e-3 s at nz = 32, 25°, 20 d).
+    """
+    I = analytic.inertial_number_on_slope(math.radians(theta_deg), law)
+    depth = (h_over_d / 20) ** 1.5
+    rate = I / 0.133
+    end = max(3.0, 3.0 * 4.0 * depth * rate)
+    dt = 8e-3 * depth * min(1.0, rate)
+    return Variant(f"theta{theta_deg:g}_h{h_over_d:g}d",
+                   {"theta": f"{theta_deg:g}", "h": f"{h_over_d * d:.8g}", "nz": "16",
+                    "nzAir": "4", "endTime": f"{end:.4g}", "writeInterval": f"{end:.4g}",
+                    "maxDeltaT": f"{dt:.4g}"})
+
+
+def main(argv: list[str]) -> int:
+    out = Path(argv[0])
+    thetas = [22.0, 23.5, 25.0, 26.5, 28.0]
+    depths = [10.0, 20.0, 40.0]
+    base = read_case_settings(TUTORIAL)
+    d = float(base["d"])
+    law = analytic.JopLaw(float(base["mus"]), float(base["mu2"]), float(base["I0"]))
+    variants = [variant(t, hd, d, law) for t in thetas for hd in depths]
+    start = time.time()
+    cases = run_variants(TUTORIAL, out, variants)
+
+    rows = []
+    for v, case in zip(variants, cases):
+        s = read_case_settings(case)
+        theta, h, g = math.radians(float(s["theta"])), float(s["h"]), float(s["g0"])
+        profile = foamio.read_sets(case, "profile")
+        layer = profile["z"].to_numpy() < h
+        u_mean = float(profile["U_0"].to_numpy()[layer].mean())
+        history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+        t, umax = history["Time"].to_numpy(), history["maxMagU"].to_numpy()
+        I_theta = analytic.inertial_number_on_slope(theta, law)
+        hs = float(analytic.hstop(theta, THETA1, THETA2, L_OVER_D * d))
+        rows.append({
+            "theta [deg]": float(s["theta"]), "h/d": h / d, "h/hstop": h / hs,
+            "Fr simulated": u_mean / math.sqrt(g * h),
+            "Fr Bagnold": float(analytic.bagnold_froude(h, theta, d, float(s["rhoS"]),
+                                                        float(s["phi"]), g, I_theta,
+                                                        float(s["rhoAir"]))),
+            "Fr Pouliquen": float(analytic.pouliquen_froude(h, theta, THETA1, THETA2,
+                                                            L_OVER_D * d, BETA)),
+            "steady (1e-3 over last 20%)": steady.is_steady(t, umax, 0.2 * t[-1], 1e-3),
+            "endTime [s]": t[-1],
+        })
+    table = pd.DataFrame(rows).sort_values("h/hstop", ignore_index=True)
+    table.to_csv(out / "flow_rule.csv", index=False)
+
+    from . import plots, report
+    png = plots.plot_flow_rule(
+        table["h/hstop"], table["Fr simulated"], out / "flow_rule.png", beta=BETA,
+        bagnold=(table["h/hstop"].to_numpy(), table["Fr Bagnold"].to_numpy()),
+        title="Inclined plane: flow rule (glass beads, nz = 16)")
+    report.write_markdown_report(
+        out / "flow_rule.md", "Inclined plane: flow rule",
+        tables=[("Steady Froude numbers", table)],
+        figures=[("Fr = ū/sqrt(g h) against h/hstop", png.name)],
+        notes=["The local μ(I) rheology gives the Bagnold Froude number, which equals "
+               "Pouliquen's β h/hstop exactly only at 25° (where I0 = 5βd/(2L sqrt(φ cosθ)) "
+               "= 0.279): away from it the two differ, and a layer of any depth flows once "
+               "tanθ > μs. Predicting hstop needs a nonlocal rheology.",
+               f"Wall time of the study: {time.time() - start:.0f} s on 2 cores."])
+    print(table.to_string(index=False))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
