@@ -28,6 +28,18 @@ def test_bagnold_profile_coarse(tutorial, settings: dict) -> None:
     assert result.p_l2 < 1e-4, result
 
 
+def test_bagnold_profile_with_cells_along_the_slope(tutorial) -> None:
+    """Four cells along the slope (SIMPLEC corrector), nz = 32: the steady profile.
+
+    Measured 1.0e-3; with the PISO corrector (consistent no) this case goes
+    unstable (error 110 %, u(h) 0.85 m/s).
+    """
+    case = tutorial("inclinedPlane", nz=32, nzAir=8, endTime=6, writeInterval=6, nx=4)
+    run(["granularInterFoam"], cwd=case)
+    result, _ = inclined_plane.evaluate(case)
+    assert result.u_l2 < 1e-2, result
+
+
 def test_steady_profile_independent_of_etaMax(tutorial) -> None:
     """etaMax 50 -> 5000 Pa s changes the steady u(z) by less than 1e-3 of u(h)."""
     profiles = []

@@ -43,8 +43,9 @@ def test_granular_volume_conserved(tutorial) -> None:
 def test_same_rheology_as_interFoam_with_adapter(tutorial) -> None:
     """granularInterFoam and stock interFoam + the muI viscosityModel solve the same equations.
 
-    With a fixed time step and the solver's default (interFoam's) stress
-    treatment, mu(I), I and U agree to 1e-8 after 20 steps of the collapse.
+    With a fixed time step, the solver's default (interFoam's) stress treatment
+    and the PISO corrector, mu(I), I and U agree to 1e-8 after 20 steps of the
+    collapse.
     """
     cases = {}
     for solver in ("granularInterFoam", "interFoam"):
@@ -53,6 +54,8 @@ def test_same_rheology_as_interFoam_with_adapter(tutorial) -> None:
         for entry, value in (("adjustTimeStep", "no"), ("deltaT", "2.5e-4"),
                              ("endTime", "0.005"), ("writeInterval", "0.005")):
             set_entry(case, "system/controlDict", entry, value)
+        # interFoam has no SIMPLEC corrector: compare the PISO corrector of both
+        set_entry(case, "system/fvSolution", "PIMPLE.consistent", "no")
         run([solver], cwd=case)
         cases[solver] = case
     a, b = (cases[s] / "0.005" for s in ("granularInterFoam", "interFoam"))
