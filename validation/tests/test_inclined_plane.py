@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import run
+from conftest import run, set_entry
 from granular_validation import foamio, inclined_plane
 
 COARSE = dict(nz=16, nzAir=4, endTime=6, writeInterval=6)
@@ -15,13 +15,19 @@ COARSE = dict(nz=16, nzAir=4, endTime=6, writeInterval=6)
     "settings",
     [
         {"theta": 25},
+        {"theta": 27, "endTime": 10, "writeInterval": 10},
         {"theta": 25, "frictionLaw": "BarkerGray", "muInf": 0.05, "alphaBG": 1.9},
+        {"theta": 25, "regularisation": "ChauchatMedale", "lambda": 1e-3},
     ],
-    ids=["JopPouliquen", "BarkerGray"],
+    ids=["JopPouliquen-25deg", "JopPouliquen-27deg", "BarkerGray", "ChauchatMedale"],
 )
 def test_bagnold_profile_coarse(tutorial, settings: dict) -> None:
-    """Relative L2 error of u(z) below 1% (measured 5.1e-3, 4.9e-3), p(z) below 1e-4."""
-    case = tutorial("inclinedPlane", **COARSE, **settings)
+    """Relative L2 error of u(z) below 1%, p(z) below 1e-4.
+
+    Measured: 5.1e-3 (25°), 4.6e-3 (27°, 10 s), 4.9e-3 (Barker-Gray, muInf 0.05),
+    5.1e-3 (Chauchat-Medale, lambda 1e-3 1/s).
+    """
+    case = tutorial("inclinedPlane", **{**COARSE, **settings})
     run(["granularInterFoam"], cwd=case)
     result, _ = inclined_plane.evaluate(case)
     assert result.u_l2 < 1e-2, result
@@ -35,6 +41,7 @@ def test_bagnold_profile_with_cells_along_the_slope(tutorial) -> None:
     unstable (error 110 %, u(h) 0.85 m/s).
     """
     case = tutorial("inclinedPlane", nz=32, nzAir=8, endTime=6, writeInterval=6, nx=4)
+    set_entry(case, "system/fvSolution", "PIMPLE.consistent", "yes")
     run(["granularInterFoam"], cwd=case)
     result, _ = inclined_plane.evaluate(case)
     assert result.u_l2 < 1e-2, result
