@@ -1,0 +1,59 @@
+"""Restart and parallel runs of the inclined plane give the uninterrupted serial result."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from conftest import run, set_entry
+
+SETTINGS = dict(nz=16, nzAir=4, endTime=6, writeInterval=1)
+
+
+def _velocity(case: Path, time: str) -> np.ndarray:
+    text = (case / time / "U").read_text()
+    m = re.search(r"List<vector>\s*(\d+)\s*\(", text)
+    assert m, f"{case}/{time}/U: no nonuniform velocity"
+    rows = re.findall(r"\(([^()]*)\)", text[m.end():])[: int(m.group(1))]
+    values = np.array([r.split() for r in rows], dtype=float)
+    assert np.all(np.isfinite(values))
+    return values
+
+
+def _relative_difference(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.max(np.abs(a - b)) / np.max(np.abs(a)))
+
+
+def test_restart_from_latest_time(tutorial) -> None:
+    """Stopped at 3 s and restarted (startFrom latestTime) to 6 s: U within 1e-8 (measured 3e-10)."""
+    full = tutorial("inclinedPlane", **SETTINGS)
+    full = full.rename(full.parent / "uninterrupted")
+    run(["granularInterFoam"], cwd=full)
+
+    parts = tutorial("inclinedPlane", **{**SETTINGS, "endTime": 3})
+    run(["granularInterFoam"], cwd=parts)
+    set_entry(parts, "system/caseSettings", "endTime", "6")
+    second = run(["granularInterFoam"], cwd=parts)
+    # The second run starts from the written 3 s, not from 0
+    assert "Create time" in second.stdout
+    first_step = re.search(r"^Time = (\S+)$", second.stdout, re.MULTILINE)
+    assert first_step and float(first_step.group(1)) > 3.0
+
+    assert _relative_difference(_velocity(full, "6"), _velocity(parts, "6")) < 1e-8
+
+
+def test_parallel_equals_serial(tutorial) -> None:
+    """decomposePar, mpirun -np 2 -parallel, reconstructPar: U within 1e-5 of serial (measured 1.6e-6)."""
+    serial = tutorial("inclinedPlane", **SETTINGS)
+    serial = serial.rename(serial.parent / "serial")
+    run(["granularInterFoam"], cwd=serial)
+
+    parallel = tutorial("inclinedPlane", **SETTINGS)
+    run(["decomposePar"], cwd=parallel)
+    run(["mpirun", "-np", "2", "granularInterFoam", "-parallel"], cwd=parallel)
+    run(["reconstructPar", "-latestTime"], cwd=parallel)
+
+    assert (parallel / "processor1").is_dir()
+    assert _relative_difference(_velocity(serial, "6"), _velocity(parallel, "6")) < 1e-5
