@@ -57,3 +57,30 @@ def test_parallel_equals_serial(tutorial) -> None:
 
     assert (parallel / "processor1").is_dir()
     assert _relative_difference(_velocity(serial, "6"), _velocity(parallel, "6")) < 1e-5
+
+
+def test_hydrostatic_first_step(tutorial) -> None:
+    """The first step from rest sees the hydrostatic grain pressure and does not jump.
+
+    With hydrostaticInitialisation the grain pressure used in the first step is
+    (phi rhoS - rhoAir) g cos(theta) (h - z) to 1 % at the bed cell (without it,
+    pMin); no grain moves faster than free sliding, |U| <= g sin(theta) dt.
+    """
+    import math
+
+    from granular_validation import analytic
+    from granular_validation.caseinfo import read_case_settings
+
+    case = tutorial("inclinedPlane", nz=16, nzAir=4, endTime=1e-4, writeInterval=1e-4, maxDeltaT=1e-4)
+    run(["granularInterFoam"], cwd=case)
+    s = read_case_settings(case)
+    theta, h, g = math.radians(float(s["theta"])), float(s["h"]), float(s["g0"])
+    z_bed = 0.5 * h / 16
+    expected = float(analytic.bagnold_pressure(z_bed, h, theta, float(s["rhoS"]), float(s["phi"]),
+                                               g, float(s["rhoAir"])))
+    text = (case / "0.0001" / "pGrain").read_text()
+    m = re.search(r"List<scalar>\s*(\d+)\s*\(", text)
+    p_bed = float(text[m.end():].split()[0])
+    assert abs(p_bed - expected) < 1e-2 * expected, (p_bed, expected)
+    u = _velocity(case, "0.0001")
+    assert np.max(np.linalg.norm(u, axis=1)) <= g * math.sin(theta) * 1e-4 * 1.01

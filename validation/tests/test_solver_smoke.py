@@ -54,8 +54,10 @@ def test_same_rheology_as_interFoam_with_adapter(tutorial) -> None:
         for entry, value in (("adjustTimeStep", "no"), ("deltaT", "2.5e-4"),
                              ("endTime", "0.005"), ("writeInterval", "0.005")):
             set_entry(case, "system/controlDict", entry, value)
-        # interFoam has no SIMPLEC corrector: compare the PISO corrector of both
+        # interFoam has no SIMPLEC corrector and starts from the given p_rgh:
+        # compare the PISO corrector from the same start
         set_entry(case, "system/fvSolution", "PIMPLE.consistent", "no")
+        set_entry(case, "constant/granularProperties", "hydrostaticInitialisation", "false")
         run([solver], cwd=case)
         cases[solver] = case
     a, b = (cases[s] / "0.005" for s in ("granularInterFoam", "interFoam"))

@@ -44,6 +44,7 @@ Usage
     \verbatim
     stressImplicitFactor  1;            // [1, 100]
     viscosityInterpolation linear;      // or harmonic
+    hydrostaticInitialisation true;     // hydrostatic p_rgh if it is uniform
     slopeDriving
     {
         direction       (1 0 0);        // along-slope unit vector
@@ -87,6 +88,7 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "createAlphaFluxes.H"
     #include "createGranularControls.H"
+    #include "hydrostaticInitialisation.H"
     #include "createGranularDiagnostics.H"
 
     const bool LTS = false;
