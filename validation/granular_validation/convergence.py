@@ -20,11 +20,7 @@ GERRIS = ([8, 16, 32, 64], [3.6e-2, 1.2e-2, 3.3e-3, 8.7e-4])
 def main(argv: list[str]) -> int:
     out = Path(argv[0])
     nzs = [int(n) for n in argv[1:]] or [8, 16, 32, 64, 128]
-    # The start-up is stable for maxDeltaT ~ 2e-3 s (32/nz)^2 (a viscous bound
-    # of the explicit stress parts, see the issue notes): scale it with the mesh
-    variants = [Variant(f"nz{nz}", {"nz": str(nz), "nzAir": str(max(nz // 4, 2)),
-                                    "maxDeltaT": f"{2e-3 * min(1.0, (32 / nz) ** 2):.6g}"})
-                for nz in nzs]
+    variants = [Variant(f"nz{nz}", {"nz": str(nz), "nzAir": str(max(nz // 4, 2))}) for nz in nzs]
     start = time.time()
     cases = run_variants(TUTORIAL, out, variants)
     rows = []

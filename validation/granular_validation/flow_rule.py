@@ -1,6 +1,6 @@
 """Flow-rule study of the inclined plane: ``python -m granular_validation.flow_rule OUT``.
 
-Runs the tutorial (1D, nz = 16) over slope angles and depths with PyFoam on both
+Runs the tutorial (1D, nz = 32) over slope angles and depths with PyFoam on both
 cores, measures the steady depth-averaged velocity and plots the Froude number
 ū/sqrt(g h) against h/hstop(θ), with the Bagnold prediction of the local μ(I)
 rheology and Pouliquen's flow rule β h/hstop (design.md §1.3). The glass-bead
@@ -26,28 +26,28 @@ from .study import Variant, run_variants
 TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "granularInterFoam" / "inclinedPlane"
 THETA1, THETA2, BETA, L_OVER_D = math.radians(20.9), math.radians(32.76), 0.136, 1.65
 
+#: Longest simulated time of one run [s]: thick fast layers that need more are
+#: reported as not steady
+MAX_END_TIME = 40.0
+
 
 def variant(theta_deg: float, h_over_d: float, d: float, law: analytic.JopLaw) -> Variant:
-    """Settings of one run; endTime and maxDeltaT from the viscous time of the layer.
+    """Settings of one run; endTime from the settling time of the layer.
 
     The settling time scales as h^{3/2} I_theta (≈ 4 s to 1e-3 at 25°, h = 20 d); the
-    start-up is stable for maxDeltaT ∝ Δz² I_theta / sqrt(h) (2e-3 s at nz = 32, 25°, 20 d).
+    Courant number sets the time step.
     """
     I = analytic.inertial_number_on_slope(math.radians(theta_deg), law)
-    depth = (h_over_d / 20) ** 1.5
-    rate = I / 0.133
-    end = max(3.0, 3.0 * 4.0 * depth * rate)
-    dt = 8e-3 * depth * min(1.0, rate)
+    end = min(MAX_END_TIME, max(3.0, 3.0 * 4.0 * (h_over_d / 20) ** 1.5 * I / 0.133))
     return Variant(f"theta{theta_deg:g}_h{h_over_d:g}d",
-                   {"theta": f"{theta_deg:g}", "h": f"{h_over_d * d:.8g}", "nz": "16",
-                    "nzAir": "4", "endTime": f"{end:.4g}", "writeInterval": f"{end:.4g}",
-                    "maxDeltaT": f"{dt:.4g}"})
+                   {"theta": f"{theta_deg:g}", "h": f"{h_over_d * d:.8g}", "nz": "32",
+                    "nzAir": "8", "endTime": f"{end:.4g}", "writeInterval": f"{end:.4g}"})
 
 
 def main(argv: list[str]) -> int:
     out = Path(argv[0])
-    thetas = [22.0, 23.5, 25.0, 26.5, 28.0]
-    depths = [10.0, 20.0, 40.0]
+    thetas = [21.5, 23.0, 25.0, 27.0, 29.0, 31.0]
+    depths = [10.0, 20.0, 40.0, 60.0]
     base = read_case_settings(TUTORIAL)
     d = float(base["d"])
     law = analytic.JopLaw(float(base["mus"]), float(base["mu2"]), float(base["I0"]))
@@ -84,7 +84,7 @@ def main(argv: list[str]) -> int:
     png = plots.plot_flow_rule(
         table["h/hstop"], table["Fr simulated"], out / "flow_rule.png", beta=BETA,
         bagnold=(table["h/hstop"].to_numpy(), table["Fr Bagnold"].to_numpy()),
-        title="Inclined plane: flow rule (glass beads, nz = 16)")
+        title="Inclined plane: flow rule (glass beads, nz = 32)")
     report.write_markdown_report(
         out / "flow_rule.md", "Inclined plane: flow rule",
         tables=[("Steady Froude numbers", table)],

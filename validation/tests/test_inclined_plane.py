@@ -37,10 +37,12 @@ def test_bagnold_profile_coarse(tutorial, settings: dict) -> None:
 def test_bagnold_profile_with_cells_along_the_slope(tutorial) -> None:
     """Four cells along the slope (SIMPLEC corrector), nz = 32: the steady profile.
 
-    Measured 1.0e-3; with the PISO corrector (consistent no) this case goes
-    unstable (error 110 %, u(h) 0.85 m/s).
+    Measured 1.0e-3 with maxDeltaT 2e-3 s; with the PISO corrector (consistent no)
+    this case goes unstable (error 110 %, u(h) 0.85 m/s), and so does it with
+    SIMPLEC at the Courant-limited step of the 1D layer (0.012 s: error 21 %).
     """
-    case = tutorial("inclinedPlane", nz=32, nzAir=8, endTime=6, writeInterval=6, nx=4)
+    case = tutorial("inclinedPlane", nz=32, nzAir=8, endTime=6, writeInterval=6, nx=4,
+                    maxDeltaT=2e-3)
     set_entry(case, "system/fvSolution", "PIMPLE.consistent", "yes")
     run(["granularInterFoam"], cwd=case)
     result, _ = inclined_plane.evaluate(case)
