@@ -35,13 +35,15 @@ def variant(theta_deg: float, h_over_d: float, d: float, law: analytic.JopLaw) -
     """Settings of one run; endTime from the settling time of the layer.
 
     The settling time scales as h^{3/2} I_theta (≈ 4 s to 1e-3 at 25°, h = 20 d); the
-    Courant number sets the time step.
+    Courant number sets the time step, up to 0.01 s: slow thin layers near mus
+    would otherwise take so few steps that the lagged viscosity has not converged.
     """
     I = analytic.inertial_number_on_slope(math.radians(theta_deg), law)
     end = min(MAX_END_TIME, max(3.0, 3.0 * 4.0 * (h_over_d / 20) ** 1.5 * I / 0.133))
     return Variant(f"theta{theta_deg:g}_h{h_over_d:g}d",
                    {"theta": f"{theta_deg:g}", "h": f"{h_over_d * d:.8g}", "nz": "32",
-                    "nzAir": "8", "endTime": f"{end:.4g}", "writeInterval": f"{end:.4g}"})
+                    "nzAir": "8", "endTime": f"{end:.4g}", "writeInterval": f"{end:.4g}",
+                    "maxDeltaT": "0.01"})
 
 
 def main(argv: list[str]) -> int:

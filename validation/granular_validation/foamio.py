@@ -478,3 +478,33 @@ def read_time_series(case: PathLike, function_object: str, file_name: str) -> pd
         raise FoamOutputError(f"times decrease in {[str(p) for p in paths]}")
     return result.reset_index(drop=True)
 
+
+
+def read_internal_field(path: PathLike) -> np.ndarray:
+    """The internalField of an ascii OpenFOAM volume field file.
+
+    A scalar field gives shape (n,), a vector field (n, 3); a uniform field raises
+    (there is no cell count to expand it to). Non-finite values raise.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FoamOutputError(f"{path}: no such field file")
+    text = path.read_text()
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
+    if not m:
+        raise FoamOutputError(f"{path}: no nonuniform ascii internalField")
+    n = int(m.group(2))
+    body = text[m.end():]
+    if m.group(1) == "scalar":
+        end = body.find(")")
+        try:
+            values = np.array((body[:end] if end >= 0 else body).split()[:n], dtype=float)
+        except ValueError as err:
+            raise FoamOutputError(f"{path}: unreadable value ({err})") from err
+    else:
+        values = np.array([v.split() for v in re.findall(r"\(([^()]*)\)", body)[:n]], dtype=float)
+    if len(values) != n:
+        raise FoamOutputError(f"{path}: {len(values)} values for {n} cells (partial file?)")
+    if not np.all(np.isfinite(values)):
+        raise FoamOutputError(f"{path}: non-finite values")
+    return values

@@ -239,3 +239,29 @@ def test_read_time_series_errors(tmp_path):
     write(base / "1" / "a.dat", "# Time\tx\n1.1\t1\n1.0\t2\n")
     with pytest.raises(FoamOutputError, match="times decrease"):
         read_time_series(tmp_path, "fo", "a.dat")
+
+
+def test_read_internal_field_scalar_vector_and_errors(tmp_path) -> None:
+    import numpy as np
+    import pytest
+
+    from granular_validation.foamio import FoamOutputError, read_internal_field
+
+    scalar = tmp_path / "p"
+    scalar.write_text("FoamFile{}\ninternalField   nonuniform List<scalar> \n3\n(\n1.5\n2\n-3e-2\n)\n;\n")
+    assert np.allclose(read_internal_field(scalar), [1.5, 2.0, -0.03])
+    vector = tmp_path / "U"
+    vector.write_text("internalField nonuniform List<vector> 2((1 0 0) (0.5 0 -1e-3));\n")
+    assert read_internal_field(vector).shape == (2, 3)
+    partial = tmp_path / "partial"
+    partial.write_text("internalField nonuniform List<scalar> 3(1 2")
+    with pytest.raises(FoamOutputError, match="partial"):
+        read_internal_field(partial)
+    bad = tmp_path / "nan"
+    bad.write_text("internalField nonuniform List<scalar> 2(1 nan);\n")
+    with pytest.raises(FoamOutputError, match="non-finite"):
+        read_internal_field(bad)
+    uniform = tmp_path / "uniform"
+    uniform.write_text("internalField uniform 0;\n")
+    with pytest.raises(FoamOutputError):
+        read_internal_field(uniform)

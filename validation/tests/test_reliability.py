@@ -8,18 +8,13 @@ from pathlib import Path
 import numpy as np
 
 from conftest import run, set_entry
+from granular_validation import foamio
 
 SETTINGS = dict(nz=16, nzAir=4, endTime=6, writeInterval=1)
 
 
 def _velocity(case: Path, time: str) -> np.ndarray:
-    text = (case / time / "U").read_text()
-    m = re.search(r"List<vector>\s*(\d+)\s*\(", text)
-    assert m, f"{case}/{time}/U: no nonuniform velocity"
-    rows = re.findall(r"\(([^()]*)\)", text[m.end():])[: int(m.group(1))]
-    values = np.array([r.split() for r in rows], dtype=float)
-    assert np.all(np.isfinite(values))
-    return values
+    return foamio.read_internal_field(case / time / "U")
 
 
 def _relative_difference(a: np.ndarray, b: np.ndarray) -> float:
@@ -78,9 +73,7 @@ def test_hydrostatic_first_step(tutorial) -> None:
     z_bed = 0.5 * h / 16
     expected = float(analytic.bagnold_pressure(z_bed, h, theta, float(s["rhoS"]), float(s["phi"]),
                                                g, float(s["rhoAir"])))
-    text = (case / "0.0001" / "pGrain").read_text()
-    m = re.search(r"List<scalar>\s*(\d+)\s*\(", text)
-    p_bed = float(text[m.end():].split()[0])
+    p_bed = float(foamio.read_internal_field(case / "0.0001" / "pGrain")[0])
     assert abs(p_bed - expected) < 1e-2 * expected, (p_bed, expected)
     u = _velocity(case, "0.0001")
     assert np.max(np.linalg.norm(u, axis=1)) <= g * math.sin(theta) * 1e-4 * 1.01

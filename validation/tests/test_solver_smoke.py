@@ -2,29 +2,10 @@
 
 from __future__ import annotations
 
-import re
-from pathlib import Path
-
 import numpy as np
 
 from conftest import run, set_entry
 from granular_validation import foamio
-
-
-def _internal_field(path: Path) -> np.ndarray:
-    """The internalField of an ascii OpenFOAM field file (uniform or nonuniform)."""
-    text = path.read_text()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
-    if not m:
-        raise AssertionError(f"{path}: no nonuniform internalField")
-    n = int(m.group(2))
-    body = text[m.end():]
-    if m.group(1) == "scalar":
-        values = np.array(body.split()[:n], dtype=float)
-    else:
-        values = np.array([v.split() for v in re.findall(r"\(([^()]*)\)", body)[:n]], dtype=float)
-    assert np.all(np.isfinite(values)), f"{path}: non-finite values"
-    return values
 
 
 def test_granular_volume_conserved(tutorial) -> None:
@@ -61,11 +42,11 @@ def test_same_rheology_as_interFoam_with_adapter(tutorial) -> None:
         run([solver], cwd=case)
         cases[solver] = case
     a, b = (cases[s] / "0.005" for s in ("granularInterFoam", "interFoam"))
-    granular = _internal_field(a / "alpha.grains") > 0.5
+    granular = foamio.read_internal_field(a / "alpha.grains") > 0.5
     for field in ("muI", "I", "eta"):
-        x, y = _internal_field(a / field)[granular], _internal_field(b / field)[granular]
+        x, y = foamio.read_internal_field(a / field)[granular], foamio.read_internal_field(b / field)[granular]
         assert np.max(np.abs(x - y)) <= 1e-8 * np.max(np.abs(x)), field
-    u, v = _internal_field(a / "U"), _internal_field(b / "U")
+    u, v = foamio.read_internal_field(a / "U"), foamio.read_internal_field(b / "U")
     assert np.max(np.linalg.norm(u - v, axis=1)) <= 1e-8 * np.max(np.linalg.norm(u, axis=1))
     # Not a trivial agreement: the grains move and are partly yielded
     assert np.max(np.linalg.norm(u, axis=1)) > 1e-3
