@@ -44,3 +44,45 @@ def read_case_settings(case: str | os.PathLike[str]) -> dict[str, float | str]:
         except ValueError:
             settings[key] = value
     return settings
+
+
+class CaseSettingsError(ValueError):
+    """A caseSettings entry is missing or out of its allowed range."""
+
+
+#: Allowed ranges of the inclined-plane caseSettings: (low, high, integer), open interval
+INCLINED_PLANE_RANGES: dict[str, tuple[float, float, bool]] = {
+    "theta": (0.0, 90.0, False),
+    "h": (0.0, float("inf"), False),
+    "d": (0.0, float("inf"), False),
+    "nz": (0.0, float("inf"), True),
+    "nzAir": (0.0, float("inf"), True),
+    "nx": (0.0, float("inf"), True),
+    "endTime": (0.0, float("inf"), False),
+}
+
+
+def check_settings(case: str | os.PathLike[str],
+                   ranges: dict[str, tuple[float, float, bool]] = INCLINED_PLANE_RANGES) -> None:
+    """Raise CaseSettingsError naming the file, keyword and allowed range of a bad entry."""
+    path = Path(case) / "system" / "caseSettings"
+    settings = read_case_settings(case)
+    for key, (low, high, integer) in ranges.items():
+        if key not in settings:
+            raise CaseSettingsError(f"{path}: keyword '{key}' is missing")
+        value = settings[key]
+        if not isinstance(value, float) or not low < value < high \
+                or (integer and value != int(value)):
+            kind = "an integer" if integer else "a number"
+            raise CaseSettingsError(f"{path}: keyword '{key}' must be {kind} in "
+                                    f"({low:g}, {high:g}), got {value}")
+
+
+if __name__ == "__main__":
+    import sys
+
+    try:
+        check_settings(sys.argv[1] if len(sys.argv) > 1 else ".")
+    except CaseSettingsError as err:
+        print(f"Error: {err}", file=sys.stderr)
+        sys.exit(1)

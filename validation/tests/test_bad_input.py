@@ -88,3 +88,38 @@ def test_solver_stops_before_first_step(tutorial, what: str, entry: str, value: 
     assert proc.returncode != 0, f"{what}: solver ran"
     assert "FOAM FATAL IO ERROR" in out and keyword in out and "transportProperties" in out, out[-1500:]
     assert "Starting time loop" not in out
+
+
+@pytest.mark.parametrize(
+    "what,entry,value,keyword",
+    [
+        ("stressImplicitFactor below 1", "stressImplicitFactor", "0.5", "stressImplicitFactor"),
+        ("unknown viscosity interpolation", "viscosityInterpolation", "cubic", "viscosityInterpolation"),
+        ("zero slope direction", "slopeDriving.direction", "(0 0 0)", "direction"),
+    ],
+)
+def test_bad_granular_properties(tutorial, what: str, entry: str, value: str, keyword: str) -> None:
+    case = tutorial("inclinedPlane", nz=8, nzAir=2)
+    set_entry(case, "constant/granularProperties", entry, value)
+    proc = run(["granularInterFoam"], cwd=case, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0, f"{what}: solver ran"
+    assert "FOAM FATAL IO ERROR" in out and keyword in out and "granularProperties" in out, out[-1500:]
+    assert "Starting time loop" not in out
+
+
+@pytest.mark.parametrize(
+    "entry,value",
+    [("theta", "0"), ("theta", "95"), ("nz", "0"), ("nz", "12.5"), ("h", "-0.01"), ("endTime", "0")],
+)
+def test_bad_case_settings(tmp_path: Path, entry: str, value: str) -> None:
+    """The inclined plane's Allrun stops before meshing, naming caseSettings and the keyword."""
+    from conftest import TUTORIALS
+
+    case = copy_case(TUTORIALS / "inclinedPlane", tmp_path / "inclinedPlane")
+    set_entry(case, "system/caseSettings", entry, value)
+    proc = run(["./Allrun"], cwd=case, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "caseSettings" in out and f"'{entry}'" in out, out[-1000:]
+    assert not (case / "constant" / "polyMesh").exists()
