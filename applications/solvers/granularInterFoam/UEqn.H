@@ -27,8 +27,8 @@ UEqn.relax();
 
 fvOptions.constrain(UEqn);
 
-// Face forces per unit area: surface tension, hydrostatic density gradient,
-// slope driving of the excess weight, pressure
+// Slope driving of the excess weight over the ambient fluid, as a face force
+// per unit area (zero without slopeDriving)
 const surfaceScalarField slopeForcef
 (
     "slopeForcef",

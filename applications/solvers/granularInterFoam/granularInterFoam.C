@@ -35,6 +35,16 @@ Description
       (the ambient's own along-slope weight is balanced, as by the
       hydrostatic air of a laboratory). Without it a cyclic p_rgh absorbs
       the along-slope weight and no mean flow develops.
+    - Optional SIMPLEC pressure correction ("consistent yes" in PIMPLE): the
+      correction uses 1/(A - H1), the inertia left once the viscous coupling
+      of neighbouring velocities is taken out. The plain PISO corrector goes
+      unstable in 2D/3D once nu dt/dx^2 >> 1 (as stock interFoam does with a
+      Newtonian phase of that viscosity).
+    - Hydrostatic initialisation: a uniform initial p_rgh is replaced by the
+      one balancing the weight of the initial phase distribution, so the
+      first step's grain pressure is right (with pGrain = pMin in the first
+      step, steps above ~2e-3 s (32/nz)^2 smeared the free surface of the
+      inclined plane; with it the Courant number sets the step).
     - Every time step: granular volume, kinetic energy, max |U| of the
       granular phase and rheology statistics (cap and pMin activity) on the
       log and in postProcessing/granularDiagnostics/<startTime>/.
