@@ -46,7 +46,38 @@ def variant(theta_deg: float, h_over_d: float, d: float, law: analytic.JopLaw) -
                     "maxDeltaT": "0.01"})
 
 
+def write_outputs(out: Path, table: pd.DataFrame, wall_time: float | None = None) -> Path:
+    """Figure and markdown report of a flow-rule table (as written to flow_rule.csv)."""
+    from . import plots, report
+
+    steady_rows = table["steady (1e-3 over last 20%)"].astype(bool)
+    png = plots.plot_flow_rule(
+        table.loc[steady_rows, "h/hstop"], table.loc[steady_rows, "Fr simulated"],
+        out / "flow_rule.png", beta=BETA,
+        bagnold=(table["h/hstop"].to_numpy(), table["Fr Bagnold"].to_numpy()),
+        unsteady=(table.loc[~steady_rows, "h/hstop"].to_numpy(),
+                  table.loc[~steady_rows, "Fr simulated"].to_numpy()),
+        title="Inclined plane: flow rule (glass beads, nz = 32)")
+    notes = ["The local μ(I) rheology gives the Bagnold Froude number, which equals "
+             "Pouliquen's β h/hstop exactly only at 25° (where I0 = 5βd/(2L sqrt(φ cosθ)) "
+             "= 0.279): away from it the two differ, and a layer of any depth flows once "
+             "tanθ > μs (points with h < hstop). Predicting hstop needs a nonlocal rheology.",
+             f"Runs longer than {MAX_END_TIME:g} s of simulated time were stopped there: "
+             "thick fast layers (settling time ∝ h^{3/2} I_θ) are reported as not steady."]
+    if wall_time is not None:
+        notes.append(f"Wall time of the study: {wall_time:.0f} s on 2 cores.")
+    report.write_markdown_report(
+        out / "flow_rule.md", "Inclined plane: flow rule",
+        tables=[("Steady Froude numbers", table)],
+        figures=[("Fr = ū/sqrt(g h) against h/hstop", png.name)], notes=notes)
+    return png
+
+
 def main(argv: list[str]) -> int:
+    if argv and argv[0] == "--replot":
+        out = Path(argv[1])
+        write_outputs(out, pd.read_csv(out / "flow_rule.csv"))
+        return 0
     out = Path(argv[0])
     thetas = [21.5, 23.0, 25.0, 27.0, 29.0, 31.0]
     depths = [10.0, 20.0, 40.0, 60.0]
@@ -81,21 +112,7 @@ def main(argv: list[str]) -> int:
         })
     table = pd.DataFrame(rows).sort_values("h/hstop", ignore_index=True)
     table.to_csv(out / "flow_rule.csv", index=False)
-
-    from . import plots, report
-    png = plots.plot_flow_rule(
-        table["h/hstop"], table["Fr simulated"], out / "flow_rule.png", beta=BETA,
-        bagnold=(table["h/hstop"].to_numpy(), table["Fr Bagnold"].to_numpy()),
-        title="Inclined plane: flow rule (glass beads, nz = 32)")
-    report.write_markdown_report(
-        out / "flow_rule.md", "Inclined plane: flow rule",
-        tables=[("Steady Froude numbers", table)],
-        figures=[("Fr = ū/sqrt(g h) against h/hstop", png.name)],
-        notes=["The local μ(I) rheology gives the Bagnold Froude number, which equals "
-               "Pouliquen's β h/hstop exactly only at 25° (where I0 = 5βd/(2L sqrt(φ cosθ)) "
-               "= 0.279): away from it the two differ, and a layer of any depth flows once "
-               "tanθ > μs. Predicting hstop needs a nonlocal rheology.",
-               f"Wall time of the study: {time.time() - start:.0f} s on 2 cores."])
+    write_outputs(out, table, time.time() - start)
     print(table.to_string(index=False))
     return 0
 

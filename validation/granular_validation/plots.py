@@ -116,12 +116,15 @@ def plot_convergence(N: npt.ArrayLike, errors: npt.ArrayLike, path: PathLike,
 
 def plot_flow_rule(h_over_hstop: npt.ArrayLike, froude: npt.ArrayLike, path: PathLike,
                    beta: float = 0.136, bagnold: Series | None = None, title: str = "",
-                   froude_label: str = r"$\bar u/\sqrt{gh}$") -> Path:
+                   froude_label: str = r"$\bar u/\sqrt{gh}$",
+                   unsteady: Series | None = None) -> Path:
     """Froude number against ``h / hstop``: simulated points, the Bagnold prediction of the
     local rheology (a curve ``(h/hstop, Fr)``) and Pouliquen's rule ``Fr = beta h / hstop``."""
     x, fr = np.asarray(h_over_hstop, dtype=float), np.asarray(froude, dtype=float)
     fig, (ax,) = _figure()
-    xmax = 1.1 * float(max(x.max(), np.max(bagnold[0]) if bagnold is not None else 0.0))
+    xmax = 1.1 * float(max(x.max() if x.size else 0.0,
+                           np.max(bagnold[0]) if bagnold is not None else 0.0,
+                           np.max(unsteady[0]) if unsteady is not None and len(unsteady[0]) else 0.0))
     line = np.array([0.0, xmax])
     ax.plot(line, beta * line, "-", color="k",
             label=rf"Pouliquen $\beta h/h_{{stop}}$, $\beta$={beta:g}")
@@ -129,6 +132,9 @@ def plot_flow_rule(h_over_hstop: npt.ArrayLike, froude: npt.ArrayLike, path: Pat
         ax.plot(np.asarray(bagnold[0], float), np.asarray(bagnold[1], float), "--", color="C1",
                 label="Bagnold, local $\\mu(I)$")
     ax.plot(x, fr, "o", color="C0", label="simulation")
+    if unsteady is not None and len(unsteady[0]):
+        ax.plot(np.asarray(unsteady[0], float), np.asarray(unsteady[1], float), "o",
+                mfc="none", color="C0", label="simulation, not steady at its end time")
     ax.set_xlabel(r"$h/h_{stop}(\theta)$")
     ax.set_ylabel(froude_label)
     ax.set_xlim(0, xmax)
