@@ -71,3 +71,27 @@ def test_accelerates_above_mu2(tutorial) -> None:
     at = lambda time: energy[np.searchsorted(t, time)]  # noqa: E731
     assert at(1.0) > 1.5 * at(0.5) and at(1.95) > 1.5 * at(1.0)
     assert np.all(np.isfinite(energy))
+
+
+def test_arrested_below_mus(tutorial) -> None:
+    """tan(theta) < mus (20 deg): the layer stops; only the cap's Newtonian creep is left.
+
+    With etaMax = 1e6 Pa s the whole layer is capped and creeps as a Newtonian film,
+    u(h) = (phi rhoS - rhoAir) g sin(theta) h^2 / (2 etaMax) = 2.46e-7 m/s: max |U|
+    decays below 1e-6 m/s and equals that to 1 % (measured 2.4644e-7).
+    """
+    import math
+
+    from granular_validation.caseinfo import read_case_settings
+
+    case = tutorial("inclinedPlane", nz=16, nzAir=4, theta=20, etaMax=1e6, endTime=3,
+                    writeInterval=3)
+    run(["granularInterFoam"], cwd=case)
+    history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    s = read_case_settings(case)
+    creep = ((float(s["phi"]) * float(s["rhoS"]) - float(s["rhoAir"])) * float(s["g0"])
+             * math.sin(math.radians(20)) * float(s["h"]) ** 2 / (2 * 1e6))
+    late = history["maxMagU"].to_numpy()[history["Time"].to_numpy() > 1.0]
+    assert np.all(late < 1e-6)
+    assert abs(late[-1] - creep) < 1e-2 * creep, (late[-1], creep)
+    assert history["capFraction"].to_numpy()[-1] == 1.0
