@@ -72,39 +72,36 @@ def test_bad_rheology_entry(meshed_case: Path, tmp_path: Path, what: str,
     assert "Input read" not in out
 
 
-@pytest.mark.parametrize(
-    "what,entry,value,keyword",
-    [
-        ("granular rho differs from phi*rhoS", "grains.rho", "1500", "rho"),
-        ("unknown friction law in the solver", "grains.muICoeffs.frictionLaw", "Coulomb", "frictionLaw"),
-        ("negative etaMax in the solver", "grains.muICoeffs.etaMax", "-1", "etaMax"),
-    ],
-)
-def test_solver_stops_before_first_step(tutorial, what: str, entry: str, value: str, keyword: str) -> None:
-    case = tutorial("columnCollapse")
-    set_entry(case, "constant/transportProperties", entry, value)
+# (what is wrong, file, entry, value, keyword the message must name); the
+# column collapse has the rheology, the inclined plane the slope driving
+BAD_SOLVER_INPUT = [
+    ("granular rho differs from phi*rhoS", "constant/transportProperties", "grains.rho", "1500", "rho"),
+    ("unknown friction law in the solver", "constant/transportProperties",
+     "grains.muICoeffs.frictionLaw", "Coulomb", "frictionLaw"),
+    ("negative etaMax in the solver", "constant/transportProperties",
+     "grains.muICoeffs.etaMax", "-1", "etaMax"),
+    ("stressImplicitFactor below 1", "constant/granularProperties",
+     "stressImplicitFactor", "0.5", "stressImplicitFactor"),
+    ("unknown viscosity interpolation", "constant/granularProperties",
+     "viscosityInterpolation", "cubic", "viscosityInterpolation"),
+    ("zero slope direction", "constant/granularProperties",
+     "slopeDriving.direction", "(0 0 0)", "direction"),
+]
+
+
+@pytest.mark.parametrize("what,file,entry,value,keyword", BAD_SOLVER_INPUT,
+                         ids=[b[0] for b in BAD_SOLVER_INPUT])
+def test_solver_stops_before_first_step(tutorial, what: str, file: str, entry: str, value: str,
+                                        keyword: str) -> None:
+    if "slopeDriving" in entry:
+        case = tutorial("inclinedPlane", nz=8, nzAir=2)
+    else:
+        case = tutorial("columnCollapse")
+    set_entry(case, file, entry, value)
     proc = run(["granularInterFoam"], cwd=case, check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0, f"{what}: solver ran"
-    assert "FOAM FATAL IO ERROR" in out and keyword in out and "transportProperties" in out, out[-1500:]
-    assert "Starting time loop" not in out
-
-
-@pytest.mark.parametrize(
-    "what,entry,value,keyword",
-    [
-        ("stressImplicitFactor below 1", "stressImplicitFactor", "0.5", "stressImplicitFactor"),
-        ("unknown viscosity interpolation", "viscosityInterpolation", "cubic", "viscosityInterpolation"),
-        ("zero slope direction", "slopeDriving.direction", "(0 0 0)", "direction"),
-    ],
-)
-def test_bad_granular_properties(tutorial, what: str, entry: str, value: str, keyword: str) -> None:
-    case = tutorial("inclinedPlane", nz=8, nzAir=2)
-    set_entry(case, "constant/granularProperties", entry, value)
-    proc = run(["granularInterFoam"], cwd=case, check=False)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode != 0, f"{what}: solver ran"
-    assert "FOAM FATAL IO ERROR" in out and keyword in out and "granularProperties" in out, out[-1500:]
+    assert "FOAM FATAL IO ERROR" in out and keyword in out and Path(file).name in out, out[-1500:]
     assert "Starting time loop" not in out
 
 
