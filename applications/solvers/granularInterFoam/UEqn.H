@@ -35,21 +35,26 @@ const surfaceScalarField slopeForcef
     fvc::interpolate(rho - rho2)*(gSlope & mesh.Sf())/mesh.magSf()
 );
 
+// Face forces other than the pressure (surface tension, hydrostatic density
+// gradient, slope driving), times the face area: fixed for this outer
+// corrector, shared by the predictor and every pressure corrector
+const surfaceScalarField forcesf
+(
+    "forcesf",
+    (
+        mixture.surfaceTensionForce()
+      - ghf*fvc::snGrad(rho)
+      + slopeForcef
+    )*mesh.magSf()
+);
+
 if (pimple.momentumPredictor())
 {
     solve
     (
         UEqn
      ==
-        fvc::reconstruct
-        (
-            (
-                mixture.surfaceTensionForce()
-              - ghf*fvc::snGrad(rho)
-              + slopeForcef
-              - fvc::snGrad(p_rgh)
-            )*mesh.magSf()
-        )
+        fvc::reconstruct(forcesf - fvc::snGrad(p_rgh)*mesh.magSf())
     );
 
     fvOptions.correct(U);

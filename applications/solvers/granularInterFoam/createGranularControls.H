@@ -32,5 +32,4 @@ const bool harmonicViscosity = [&]()
     return method == "harmonic";
 }();
 
-const granularRheology& rheology =
-    refCast<const viscosityModels::muI>(mixture.nuModel1()).rheology();
+const granularRheology& rheology = granularModelPtr->rheology();

@@ -19,19 +19,8 @@
 
     volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p_rgh));
 
-    // Face forces per unit area other than the pressure: surface tension,
-    // hydrostatic density gradient, slope driving
-    const surfaceScalarField forcesf
-    (
-        (
-            mixture.surfaceTensionForce()
-          - ghf*fvc::snGrad(rho)
-          + slopeForcef
-        )*mesh.magSf()
-    );
-
-    // All face forces with the pressure of the previous corrector: the part
-    // that SIMPLEC keeps with rAU
+    // All face forces (forcesf of UEqn.H) with the pressure of the previous
+    // corrector: the part that SIMPLEC keeps with rAU
     const surfaceScalarField forcesOldf
     (
         forcesf - fvc::snGrad(p_rgh)*mesh.magSf()

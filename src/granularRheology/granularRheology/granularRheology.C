@@ -27,8 +27,7 @@ Foam::volScalarField Foam::granularRheology::makeField
     const word& name,
     const fvMesh& mesh,
     const dimensionSet& dims,
-    const scalar value,
-    const bool writeFields
+    const scalar value
 )
 {
     return volScalarField
@@ -39,7 +38,7 @@ Foam::volScalarField Foam::granularRheology::makeField
             mesh.time().timeName(),
             mesh,
             IOobject::NO_READ,
-            writeFields ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+            IOobject::NO_WRITE      // read() sets it from writeFields
         ),
         mesh,
         dimensionedScalar(name, dims, value)
@@ -208,12 +207,12 @@ Foam::granularRheology::granularRheology
     pAmbient_(0),
     pName_("p"),
     ghName_("gh"),
-    pGrain_(makeField("pGrain", U.mesh(), dimPressure, 0, false)),
-    gammaDot_(makeField("gammaDot", U.mesh(), dimless/dimTime, 0, false)),
-    I_(makeField("I", U.mesh(), dimless, 0, false)),
-    muI_(makeField("muI", U.mesh(), dimless, 0, false)),
-    eta_(makeField("eta", U.mesh(), dimPressure*dimTime, 0, false)),
-    yielded_(makeField("yielded", U.mesh(), dimless, 0, false))
+    pGrain_(makeField("pGrain", U.mesh(), dimPressure, 0)),
+    gammaDot_(makeField("gammaDot", U.mesh(), dimless/dimTime, 0)),
+    I_(makeField("I", U.mesh(), dimless, 0)),
+    muI_(makeField("muI", U.mesh(), dimless, 0)),
+    eta_(makeField("eta", U.mesh(), dimPressure*dimTime, 0)),
+    yielded_(makeField("yielded", U.mesh(), dimless, 0))
 {
     read(dict);
     pGrain_ == dimensionedScalar("pMin", dimPressure, pMin_);

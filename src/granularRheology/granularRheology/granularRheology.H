@@ -168,14 +168,13 @@ private:
         //- Cell statistics of the current fields
         void updateStatistics();
 
-        //- Make a registered scalar field, written if writeFields
+        //- Make a registered scalar field (not written until read())
         static volScalarField makeField
         (
             const word& name,
             const fvMesh& mesh,
             const dimensionSet& dims,
-            const scalar value,
-            const bool writeFields
+            const scalar value
         );
 
 
