@@ -19,17 +19,15 @@ def read_case_settings(case: str | os.PathLike[str]) -> dict[str, float | str]:
     if not path.is_file():
         raise FoamOutputError(f"{path}: no caseSettings file")
     try:
-        out = subprocess.run(
+        proc = subprocess.run(
             ["foamDictionary", "-expand", "-precision", "16", str(path)],
-            check=True, capture_output=True, text=True,
-        ).stdout
+            capture_output=True, text=True,
+        )
     except FileNotFoundError as err:  # pragma: no cover - environment
         raise FoamOutputError("foamDictionary not found: source etc/bashrc") from err
-    except subprocess.CalledProcessError:
-        out = subprocess.run(
-            ["foamDictionary", "-expand", str(path)],
-            check=True, capture_output=True, text=True,
-        ).stdout
+    if proc.returncode != 0:
+        raise FoamOutputError(f"{path}: foamDictionary failed:\n{proc.stdout[-1000:]}{proc.stderr[-1000:]}")
+    out = proc.stdout
     settings: dict[str, float | str] = {}
     for line in out.splitlines():
         line = line.strip()
