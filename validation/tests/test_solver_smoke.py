@@ -24,7 +24,7 @@ def test_granular_volume_conserved(tutorial) -> None:
 def test_same_rheology_as_interFoam_with_adapter(tutorial) -> None:
     """granularInterFoam and stock interFoam + the muI viscosityModel solve the same equations.
 
-    With a fixed time step, the solver's default (interFoam's) stress treatment
+    With a fixed time step, interFoam's stress treatment (linear face viscosity)
     and the PISO corrector, mu(I), I and U agree to 1e-8 after 20 steps of the
     collapse.
     """
@@ -39,6 +39,8 @@ def test_same_rheology_as_interFoam_with_adapter(tutorial) -> None:
         # compare the PISO corrector from the same start
         set_entry(case, "system/fvSolution", "PIMPLE.consistent", "no")
         set_entry(case, "constant/granularProperties", "hydrostaticInitialisation", "false")
+        # interFoam interpolates the cell mixture viscosity to the faces
+        set_entry(case, "constant/granularProperties", "viscosityInterpolation", "linear")
         run([solver], cwd=case)
         cases[solver] = case
     a, b = (cases[s] / "0.005" for s in ("granularInterFoam", "interFoam"))

@@ -1,13 +1,27 @@
 // Momentum of the mixture. Viscous stress div(mu (grad U + grad U^T)):
 // Laplacian with stressImplicitFactor*mu implicit, the excess explicit
 // (see the solver's Description), transpose part explicit.
-const volScalarField mu(mixture.mu());
+mu = mixture.mu();
 
 const surfaceScalarField muf
 (
     "muf",
-    harmonicViscosity ? 1.0/fvc::interpolate(1.0/mu) : fvc::interpolate(mu)
+    viscosityInterpolation == "face"
+  ? (
+        fvc::interpolate(min(max(alpha1, scalar(0)), scalar(1)))
+       *(rheology.etaFace() - rho2*fvc::interpolate(mixture.nuModel2().nu()))
+      + rho2*fvc::interpolate(mixture.nuModel2().nu())
+    )
+  : viscosityInterpolation == "harmonic"
+  ? 1.0/fvc::interpolate(1.0/mu)
+  : fvc::interpolate(mu)
 );
+
+// Wall conditions (coulombWallFriction) see the viscosity of the wall flux
+forAll(mu.boundaryField(), patchi)
+{
+    mu.boundaryFieldRef()[patchi] == muf.boundaryField()[patchi];
+}
 
 fvVectorMatrix UEqn
 (

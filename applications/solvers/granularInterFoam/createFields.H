@@ -156,3 +156,19 @@ mesh.setFluxRequired(alpha1.name());
 
 // The rheology now sees the solver's pressure
 mixture.correct();
+
+// The mixture's dynamic viscosity, updated before each momentum equation and
+// registered so that wall conditions (coulombWallFriction) see the
+// viscosity of the wall flux the Laplacian assembles
+volScalarField mu
+(
+    IOobject
+    (
+        "mu",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mixture.mu()
+);

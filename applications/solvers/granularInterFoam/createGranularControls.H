@@ -7,29 +7,33 @@ const scalar stressImplicitFactor = granularInput::getOrDefault
     1
 );
 
-// Face viscosity from the cell mixture viscosities: linear (interFoam's
-// choice, the default) or the harmonic mean, which lets the low viscosity of
-// the ambient fluid set the stress at a free surface (as Gerris does) but
-// underestimates the face viscosity where eta ~ sqrt(depth) near a surface
-const bool harmonicViscosity = [&]()
+// Face viscosity of the viscous stress:
+//   face      the granular law evaluated on each face, with the face strain
+//             rate and pGrain (default): the stress of a face is mu(I) p of
+//             that face, also next to a yield surface or the free surface;
+//   linear    interFoam's interpolation of the cell mixture viscosities,
+//             which overestimates it where eta varies steeply;
+//   harmonic  the harmonic mean of the cell viscosities (as Gerris), which
+//             underestimates it there
+const word viscosityInterpolation = [&]()
 {
     const word method
     (
         granularProperties.getOrDefault<word>
         (
-            "viscosityInterpolation", "linear"
+            "viscosityInterpolation", "face"
         )
     );
-    if (method != "harmonic" && method != "linear")
+    if (method != "face" && method != "harmonic" && method != "linear")
     {
         granularInput::fail
         (
             granularProperties, "viscosityInterpolation",
-            "keyword 'viscosityInterpolation' must be harmonic or linear,"
-            " got " + method
+            "keyword 'viscosityInterpolation' must be face, linear or"
+            " harmonic, got " + method
         );
     }
-    return method == "harmonic";
+    return method;
 }();
 
 const granularRheology& rheology = granularModelPtr->rheology();

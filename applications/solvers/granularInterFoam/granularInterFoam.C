@@ -28,6 +28,15 @@ Description
       2 damps every mode of a frozen-viscosity linear analysis but was seen
       to smear the free surface during the start-up of the inclined plane:
       it is offered for experiments, not as the default.
+    - The face viscosity of the stress is, by default, the granular law
+      evaluated on each face (granularRheology::etaFace(): face strain rate,
+      interpolated pGrain), blended with the ambient fluid's by the face
+      phase fraction. Interpolating the cell viscosities (interFoam's
+      choice, 'linear') overestimates it where eta varies steeply: the
+      confined heap flow's velocity was 27 % low at 40 cells next to its
+      yield surface (0.1 % with face), the inclined plane 8 times less
+      accurate at 32 cells. The mixture viscosity 'mu' is registered, with
+      the face values on the patches, for wall conditions.
     - Optional slope driving for layers periodic along the slope: the
       component of g along slopeDirection is taken out of the hydrostatic
       p_rgh formulation and applied as the body force (rho - rhoAmbient) g_t,
@@ -53,7 +62,7 @@ Usage
     Optional constant/granularProperties:
     \verbatim
     stressImplicitFactor  1;            // [1, 100]
-    viscosityInterpolation linear;      // or harmonic
+    viscosityInterpolation face;        // or linear, harmonic
     hydrostaticInitialisation true;     // hydrostatic p_rgh if it is uniform
     slopeDriving
     {

@@ -10,6 +10,8 @@ License
 #include "granularRheology.H"
 #include "granularInput.H"
 #include "fvcGrad.H"
+#include "fvcSnGrad.H"
+#include "surfaceInterpolate.H"
 #include "fvMesh.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -229,6 +231,58 @@ Foam::tmp<Foam::volScalarField> Foam::granularRheology::nu() const
         "nuGranular",
         eta_/dimensionedScalar("rhoBulk", dimDensity, bulkDensity())
     );
+}
+
+
+Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::etaFace() const
+{
+    const fvMesh& mesh = U_.mesh();
+
+    const surfaceVectorField nf(mesh.Sf()/mesh.magSf());
+    surfaceTensorField gradUf(fvc::interpolate(fvc::grad(U_)));
+    gradUf += nf*(fvc::snGrad(U_) - (nf & gradUf));
+
+    const surfaceScalarField gammaDotf(sqrt(2.0)*mag(symm(gradUf)));
+    const surfaceScalarField pGrainf(fvc::interpolate(pGrain_));
+
+    auto tetaf = tmp<surfaceScalarField>::New
+    (
+        IOobject
+        (
+            "etaf",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensionedScalar("etaf", eta_.dimensions(), 0)
+    );
+    surfaceScalarField& etaf = tetaf.ref();
+
+    // I, mu and yielded on the faces are not kept
+    {
+        scalarField I(etaf.size()), mu(etaf.size()), yielded(etaf.size());
+        evaluate
+        (
+            gammaDotf.primitiveField(), pGrainf.primitiveField(),
+            I, mu, etaf.primitiveFieldRef(), yielded
+        );
+    }
+
+    forAll(etaf.boundaryField(), patchi)
+    {
+        scalarField& etafp = etaf.boundaryFieldRef()[patchi];
+        scalarField I(etafp.size()), mu(etafp.size()), yielded(etafp.size());
+        evaluate
+        (
+            gammaDotf.boundaryField()[patchi], pGrainf.boundaryField()[patchi],
+            I, mu, etafp, yielded
+        );
+    }
+
+    return tetaf;
 }
 
 

@@ -81,6 +81,7 @@ SourceFiles
 #include "frictionLaw.H"
 #include "regularisation.H"
 #include "volFields.H"
+#include "surfaceFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -247,6 +248,15 @@ public:
 
             //- Kinematic viscosity of the granular phase, eta/(phi rhoS)
             tmp<volScalarField> nu() const;
+
+            //- Viscosity on the faces [Pa s], the same law evaluated with the
+            //  face strain rate and the interpolated pGrain. The face
+            //  velocity gradient is the interpolated cell gradient with its
+            //  normal part replaced by the difference across the face, so
+            //  that the stress a face carries follows mu(I) p of that face:
+            //  interpolating cell viscosities instead overestimates it where
+            //  eta varies steeply (near a yield surface, at a free surface)
+            tmp<surfaceScalarField> etaFace() const;
 
             //- Its values on a patch
             tmp<scalarField> nu(const label patchi) const;

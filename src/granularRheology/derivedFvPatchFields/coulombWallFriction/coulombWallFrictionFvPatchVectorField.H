@@ -1,0 +1,192 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+Class
+    Foam::coulombWallFrictionFvPatchVectorField
+
+Group
+    grpWallBoundaryConditions
+
+Description
+    Velocity condition of a wall with Coulomb friction: no penetration, and
+    a tangential shear stress that cannot exceed muW pGrain.
+
+    A wall face sticks (no slip) where the shear stress needed to hold it,
+    mu |Ut| deltaCoeff (mu the mixture's dynamic viscosity on the face, Ut
+    the tangential velocity of the wall cell), is at most muW alpha pGrain.
+    Elsewhere it slides with the slip velocity for which the wall stress
+    the momentum equation sees, mu deltaCoeff (Ut - Uwall), equals
+    muW alpha pGrain, opposite to the slip. This is partialSlip with the
+    fraction
+
+        f = min(1, muW alpha pGrain/(mu deltaCoeff |Ut|)),
+        Uwall = (1 - f) Ut,
+
+    set from the latest velocity in every evaluation, so that at
+    convergence of the outer correctors the wall stress is exactly Coulomb's.
+    pGrain is the pressure the grains feel, the granularRheology field of
+    that name (the solver's pressure less the ambient fluid's hydrostatic
+    pressure, floored at pMin); alpha the granular phase fraction on the
+    face, so the ambient fluid slides freely.
+
+    The explicit transpose part of the viscous stress is not included in
+    the Coulomb balance; it vanishes on a flat wall with no penetration and
+    no variation of the normal velocity along it.
+
+    It needs the mixture viscosity registered as 'mu' (granularInterFoam
+    does this) and the granularRheology's pGrain.
+
+Usage
+    \verbatim
+    sideWalls
+    {
+        type            coulombWallFriction;
+        muW             0.3;            // wall friction coefficient, >= 0
+        pGrain          pGrain;         // optional, default pGrain
+        mu              mu;             // optional, default mu
+        alpha           alpha.grains;   // optional, default alpha.grains
+        value           uniform (0 0 0);
+    }
+    \endverbatim
+
+See also
+    Foam::fv::sidewallFriction, its quasi-2D counterpart
+
+SourceFiles
+    coulombWallFrictionFvPatchVectorField.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef coulombWallFrictionFvPatchVectorField_H
+#define coulombWallFrictionFvPatchVectorField_H
+
+#include "partialSlipFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+            Class coulombWallFrictionFvPatchVectorField Declaration
+\*---------------------------------------------------------------------------*/
+
+class coulombWallFrictionFvPatchVectorField
+:
+    public partialSlipFvPatchVectorField
+{
+    // Private Data
+
+        //- Coulomb friction coefficient of the wall
+        scalar muW_;
+
+        //- Name of the pressure the grains feel
+        word pGrainName_;
+
+        //- Name of the mixture's dynamic viscosity
+        word muName_;
+
+        //- Name of the granular phase fraction
+        word alphaName_;
+
+
+    // Private Member Functions
+
+        //- The patch values of the field named by keyword, or a
+        //  FatalIOError naming it
+        const fvPatchScalarField& lookupPatchField
+        (
+            const word& keyword,
+            const word& fieldName
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("coulombWallFriction");
+
+
+    // Constructors
+
+        //- Construct from patch and internal field
+        coulombWallFrictionFvPatchVectorField
+        (
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&
+        );
+
+        //- Construct from patch, internal field and dictionary
+        coulombWallFrictionFvPatchVectorField
+        (
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&,
+            const dictionary&
+        );
+
+        //- Construct by mapping onto a new patch
+        coulombWallFrictionFvPatchVectorField
+        (
+            const coulombWallFrictionFvPatchVectorField&,
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&,
+            const fvPatchFieldMapper&
+        );
+
+        //- Copy construct
+        coulombWallFrictionFvPatchVectorField
+        (
+            const coulombWallFrictionFvPatchVectorField&
+        );
+
+        //- Copy construct with a new internal field
+        coulombWallFrictionFvPatchVectorField
+        (
+            const coulombWallFrictionFvPatchVectorField&,
+            const DimensionedField<vector, volMesh>&
+        );
+
+        virtual tmp<fvPatchVectorField> clone() const
+        {
+            return tmp<fvPatchVectorField>
+            (
+                new coulombWallFrictionFvPatchVectorField(*this)
+            );
+        }
+
+        virtual tmp<fvPatchVectorField> clone
+        (
+            const DimensionedField<vector, volMesh>& iF
+        ) const
+        {
+            return tmp<fvPatchVectorField>
+            (
+                new coulombWallFrictionFvPatchVectorField(*this, iF)
+            );
+        }
+
+
+    // Member Functions
+
+        scalar muW() const { return muW_; }
+
+        //- Set the slip fraction from the latest velocity and pressure
+        virtual void updateCoeffs();
+
+        virtual void write(Ostream&) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
