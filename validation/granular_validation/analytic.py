@@ -708,3 +708,33 @@ def ssh_velocity_profile(
     u_knot = np.concatenate([np.cumsum(segment[::-1])[::-1], [0.0]])
     idx = np.searchsorted(knots, np.sqrt(np.minimum(yy, hc)))
     return _out(np.where(yy >= hc, 0.0, u_knot[np.minimum(idx, knots.size - 1)]))
+
+
+# --------------------------------------------------------------------------------------
+# A plug between Coulomb side walls on a frictionless bed (test of the 3D wall condition)
+# --------------------------------------------------------------------------------------
+
+
+def coulomb_plug_critical_friction(W: float, H: float, theta: float) -> float:
+    """Wall friction above which two Coulomb walls hold a plug of depth H, width W:
+    ``muW* = W tan(theta) / H`` (driving rho' g sin(theta) H W against the largest wall
+    friction 2 muW rho' g cos(theta) H^2/2 of a hydrostatic pressure)."""
+    if W <= 0 or H <= 0:
+        raise ValueError("W and H must be > 0")
+    return W * math.tan(theta) / H
+
+
+def coulomb_plug_acceleration(theta: float, H: float, W: float, muw: float, rho_s: float,
+                              phi: float, g: float, rho_ambient: float = 0.0) -> float:
+    """Acceleration of the mean velocity of a plug sliding between Coulomb walls.
+
+    ``a = g (rho'/rho) (sin(theta) - muW cos(theta) H/W)`` for muW below
+    :func:`coulomb_plug_critical_friction`, 0 above (it sticks); ``rho = phi rho_s``,
+    ``rho' = rho - rho_ambient`` (the ambient fluid's buoyancy).
+    """
+    if muw < 0:
+        raise ValueError("muW must be >= 0")
+    if muw >= coulomb_plug_critical_friction(W, H, theta):
+        return 0.0
+    rho = phi * rho_s
+    return g * (rho - rho_ambient) / rho * (math.sin(theta) - muw * math.cos(theta) * H / W)

@@ -6,7 +6,12 @@ import os
 import subprocess
 from pathlib import Path
 
+from typing import TYPE_CHECKING
+
 from .foamio import FoamOutputError
+
+if TYPE_CHECKING:
+    from .analytic import FrictionLaw
 
 
 def read_case_settings(case: str | os.PathLike[str]) -> dict[str, float | str]:
@@ -60,6 +65,31 @@ INCLINED_PLANE_RANGES: dict[str, tuple[float, float, bool]] = {
 }
 
 
+#: The confined heap flow (SSH): the inclined-plane keys, with the total depth H for h,
+#: plus the channel width W and the wall friction muW
+SSH_RANGES: dict[str, tuple[float, float, bool]] = {
+    **{k: v for k, v in INCLINED_PLANE_RANGES.items() if k != "h"},
+    "H": (0.0, float("inf"), False),
+    "W": (0.0, float("inf"), False),
+    "muW": (0.0, float("inf"), False),
+}
+
+#: Ranges by case kind, for ``python -m granular_validation.caseinfo CASE [KIND]``
+RANGES: dict[str, dict[str, tuple[float, float, bool]]] = {
+    "inclinedPlane": INCLINED_PLANE_RANGES, "SSH": SSH_RANGES,
+}
+
+
+def friction_law(settings: dict[str, float | str]) -> "FrictionLaw":
+    """The μ(I) law a case's caseSettings select (frictionLaw, mus, mu2, I0, muInf, alphaBG)."""
+    from .analytic import BarkerGrayLaw, JopLaw
+
+    coeffs = (float(settings["mus"]), float(settings["mu2"]), float(settings["I0"]))
+    if settings.get("frictionLaw", "JopPouliquen") == "BarkerGray":
+        return BarkerGrayLaw(*coeffs, float(settings["muInf"]), float(settings["alphaBG"]))
+    return JopLaw(*coeffs)
+
+
 def check_settings(case: str | os.PathLike[str],
                    ranges: dict[str, tuple[float, float, bool]] = INCLINED_PLANE_RANGES) -> None:
     """Raise CaseSettingsError naming the file, keyword and allowed range of a bad entry."""
@@ -79,8 +109,13 @@ def check_settings(case: str | os.PathLike[str],
 if __name__ == "__main__":
     import sys
 
+    kind = sys.argv[2] if len(sys.argv) > 2 else "inclinedPlane"
+    if kind not in RANGES:
+        print(f"Error: unknown case kind '{kind}', expected one of {sorted(RANGES)}",
+              file=sys.stderr)
+        sys.exit(2)
     try:
-        check_settings(sys.argv[1] if len(sys.argv) > 1 else ".")
+        check_settings(sys.argv[1] if len(sys.argv) > 1 else ".", RANGES[kind])
     except CaseSettingsError as err:
         print(f"Error: {err}", file=sys.stderr)
         sys.exit(1)

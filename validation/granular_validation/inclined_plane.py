@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from . import analytic, compare, foamio
-from .caseinfo import read_case_settings
+from .caseinfo import friction_law, read_case_settings
 
 
 @dataclass(frozen=True)
@@ -43,12 +43,7 @@ class InclinedPlaneResult:
 def bagnold_reference(settings: dict[str, float | str]) -> tuple[float, dict[str, float]]:
     """I_theta and the parameters of the analytic solution for these settings."""
     theta = math.radians(float(settings["theta"]))
-    coeffs = (float(settings["mus"]), float(settings["mu2"]), float(settings["I0"]))
-    law: analytic.FrictionLaw
-    if settings.get("frictionLaw", "JopPouliquen") == "BarkerGray":
-        law = analytic.BarkerGrayLaw(*coeffs, float(settings["muInf"]), float(settings["alphaBG"]))
-    else:
-        law = analytic.JopLaw(*coeffs)
+    law = friction_law(settings)
     I_theta = analytic.inertial_number_on_slope(theta, law)
     params = dict(
         h=float(settings["h"]), theta=theta, d=float(settings["d"]),

@@ -165,3 +165,66 @@ def plot_time_series(times: npt.ArrayLike, series: Mapping[str, npt.ArrayLike], 
     if title:
         ax.set_title(title)
     return _save(fig, path)
+
+
+def plot_heap_profile(depth: npt.ArrayLike, u: npt.ArrayLike, exact: Series, hc: float,
+                      path: PathLike, hc_simulated: float | None = None, title: str = "",
+                      note: str = "") -> Path:
+    """Velocity against depth below the free surface, linear (left) and log u (right).
+
+    ``exact`` is (depth, u) of the semi-analytic profile; ``hc`` the flowing depth of the
+    formula, drawn as a line (and the simulated one dashed, when given).  The log panel
+    shows the static zone below ``hc``; ``note`` is printed in it.
+    """
+    y, v = np.asarray(depth, dtype=float), np.asarray(u, dtype=float)
+    ye, ve = (np.asarray(a, dtype=float) for a in exact)
+    fig, axes = _figure(2, width=4.6, height=4.6)
+    for ax, log in zip(axes, (False, True)):
+        flowing = ve > 0
+        ax.plot(ve[flowing] if log else ve, ye[flowing] if log else ye, "-", color="C0",
+                label="semi-analytic (local μ(I))")
+        shown = v > 0 if log else np.ones_like(v, dtype=bool)
+        ax.plot(v[shown], y[shown], "o", ms=3, color="C1", label="granularInterFoam")
+        ax.axhline(hc, color="k", ls=":", label=f"$h_c$ = W(tanθ − μs)/μw = {hc * 1e3:.3g} mm")
+        if hc_simulated is not None:
+            ax.axhline(hc_simulated, color="C1", ls="--",
+                       label=f"$h_c$ simulated = {hc_simulated * 1e3:.3g} mm")
+        ax.set_ylim(float(y.max()) * 1.02, 0)
+        ax.set_ylabel("depth below the surface y [m]")
+        ax.set_xlabel("u [m/s]" + (" (log)" if log else ""))
+        if log:
+            ax.set_xscale("log")
+            if note:
+                ax.text(0.03, 0.97, note, transform=ax.transAxes, fontsize="x-small",
+                        va="top", wrap=True)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize="x-small", loc="lower right")
+    if title:
+        fig.suptitle(title, fontsize="medium")
+    return _save(fig, path)
+
+
+def plot_flowing_depth_law(hc_over_W_formula: npt.ArrayLike, hc_over_W: npt.ArrayLike,
+                           labels: Sequence[str], path: PathLike, title: str = "") -> Path:
+    """Simulated flowing depth hc/W against the formula (tanθ − μs)/μw, one marker per run."""
+    x, y = np.asarray(hc_over_W_formula, dtype=float), np.asarray(hc_over_W, dtype=float)
+    fig, (ax,) = _figure(width=5.2, height=4.6)
+    groups: dict[str, list[int]] = {}
+    for i, label in enumerate(labels):
+        groups.setdefault(label, []).append(i)
+    for k, (label, idx) in enumerate(groups.items()):
+        ax.plot(x[idx], y[idx], "os^dv<>"[k % 7], color=f"C{k}", label=label)
+    top = float(max(x.max(), y.max())) * 1.1
+    line = np.array([0.0, top])
+    ax.plot(line, line, "k-", lw=1, label="$h_c/W = (\\tan θ − μ_s)/μ_w$")
+    ax.fill_between(line, 0.95 * line, 1.05 * line, color="k", alpha=0.08, label="±5 %")
+    ax.set_xlim(0, top)
+    ax.set_ylim(0, top)
+    ax.set_xlabel("(tanθ − μs)/μw")
+    ax.set_ylabel("simulated $h_c$/W")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    if title:
+        ax.set_title(title)
+    return _save(fig, path)
+

@@ -72,32 +72,48 @@ def test_bad_rheology_entry(meshed_case: Path, tmp_path: Path, what: str,
     assert "Input read" not in out
 
 
-# (what is wrong, file, entry, value, keyword the message must name); the
-# column collapse has the rheology, the inclined plane the slope driving
+# (what is wrong, case, file, entry, value or None to remove it, keyword the
+# message must name): the column collapse has the rheology, the inclined plane
+# the slope driving, the heap flow the side-wall friction
+FV = "sidewallFriction.sidewallFrictionCoeffs"
 BAD_SOLVER_INPUT = [
-    ("granular rho differs from phi*rhoS", "constant/transportProperties", "grains.rho", "1500", "rho"),
-    ("unknown friction law in the solver", "constant/transportProperties",
+    ("granular rho differs from phi*rhoS", "columnCollapse", "constant/transportProperties",
+     "grains.rho", "1500", "rho"),
+    ("unknown friction law in the solver", "columnCollapse", "constant/transportProperties",
      "grains.muICoeffs.frictionLaw", "Coulomb", "frictionLaw"),
-    ("negative etaMax in the solver", "constant/transportProperties",
+    ("negative etaMax in the solver", "columnCollapse", "constant/transportProperties",
      "grains.muICoeffs.etaMax", "-1", "etaMax"),
-    ("stressImplicitFactor below 1", "constant/granularProperties",
+    ("stressImplicitFactor below 1", "columnCollapse", "constant/granularProperties",
      "stressImplicitFactor", "0.5", "stressImplicitFactor"),
-    ("unknown viscosity interpolation", "constant/granularProperties",
+    ("unknown viscosity interpolation", "columnCollapse", "constant/granularProperties",
      "viscosityInterpolation", "cubic", "viscosityInterpolation"),
-    ("zero slope direction", "constant/granularProperties",
+    ("zero slope direction", "inclinedPlane", "constant/granularProperties",
      "slopeDriving.direction", "(0 0 0)", "direction"),
+    ("side-wall width zero", "SSH", "constant/fvOptions", f"{FV}.W", "0", "W"),
+    ("side-wall width negative", "SSH", "constant/fvOptions", f"{FV}.W", "-0.05", "W"),
+    ("side-wall width missing", "SSH", "constant/fvOptions", f"{FV}.W", None, "W"),
+    ("side-wall width with wrong dimensions", "SSH", "constant/fvOptions", f"{FV}.W",
+     "[0 0 1 0 0 0 0] 0.05", "W"),
+    ("wall friction negative", "SSH", "constant/fvOptions", f"{FV}.muW", "-0.1", "muW"),
+    ("wall friction not a number", "SSH", "constant/fvOptions", f"{FV}.muW", "rough", "muW"),
+    ("wall friction missing", "SSH", "constant/fvOptions", f"{FV}.muW", None, "muW"),
+    ("regularisation velocity zero", "SSH", "constant/fvOptions", f"{FV}.uSlip", "0", "uSlip"),
+    ("two velocity fields", "SSH", "constant/fvOptions", f"{FV}.fields", "(U U)", "fields"),
+    ("pressure field that does not exist", "SSH", "constant/fvOptions", f"{FV}.pGrain",
+     "pSolid", "pGrain"),
 ]
 
 
-@pytest.mark.parametrize("what,file,entry,value,keyword", BAD_SOLVER_INPUT,
+@pytest.mark.parametrize("what,tutorial_name,file,entry,value,keyword", BAD_SOLVER_INPUT,
                          ids=[b[0] for b in BAD_SOLVER_INPUT])
-def test_solver_stops_before_first_step(tutorial, what: str, file: str, entry: str, value: str,
-                                        keyword: str) -> None:
-    if "slopeDriving" in entry:
-        case = tutorial("inclinedPlane", nz=8, nzAir=2)
+def test_solver_stops_before_first_step(tutorial, what: str, tutorial_name: str, file: str,
+                                        entry: str, value: str | None, keyword: str) -> None:
+    case = tutorial(tutorial_name, **({"nz": 8, "nzAir": 2} if tutorial_name != "columnCollapse"
+                                      else {}))
+    if value is None:
+        run(["foamDictionary", "-entry", entry, "-remove", file], cwd=case)
     else:
-        case = tutorial("columnCollapse")
-    set_entry(case, file, entry, value)
+        set_entry(case, file, entry, value)
     proc = run(["granularInterFoam"], cwd=case, check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0, f"{what}: solver ran"
@@ -106,14 +122,18 @@ def test_solver_stops_before_first_step(tutorial, what: str, file: str, entry: s
 
 
 @pytest.mark.parametrize(
-    "entry,value",
-    [("theta", "0"), ("theta", "95"), ("nz", "0"), ("nz", "12.5"), ("h", "-0.01"), ("endTime", "0")],
+    "tutorial_name,entry,value",
+    [("inclinedPlane", "theta", "0"), ("inclinedPlane", "theta", "95"),
+     ("inclinedPlane", "nz", "0"), ("inclinedPlane", "nz", "12.5"),
+     ("inclinedPlane", "h", "-0.01"), ("inclinedPlane", "endTime", "0"),
+     ("SSH", "W", "0"), ("SSH", "W", "-0.05"), ("SSH", "muW", "0"), ("SSH", "muW", "-0.2"),
+     ("SSH", "H", "0"), ("SSH", "theta", "90"), ("SSH", "nzAir", "0")],
 )
-def test_bad_case_settings(tmp_path: Path, entry: str, value: str) -> None:
-    """The inclined plane's Allrun stops before meshing, naming caseSettings and the keyword."""
+def test_bad_case_settings(tmp_path: Path, tutorial_name: str, entry: str, value: str) -> None:
+    """A tutorial's Allrun stops before meshing, naming caseSettings and the keyword."""
     from conftest import TUTORIALS
 
-    case = copy_case(TUTORIALS / "inclinedPlane", tmp_path / "inclinedPlane")
+    case = copy_case(TUTORIALS / tutorial_name, tmp_path / tutorial_name)
     set_entry(case, "system/caseSettings", entry, value)
     proc = run(["./Allrun"], cwd=case, check=False)
     out = proc.stdout + proc.stderr

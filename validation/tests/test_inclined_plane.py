@@ -22,15 +22,16 @@ COARSE = dict(nz=16, nzAir=4, endTime=6, writeInterval=6)
     ids=["JopPouliquen-25deg", "JopPouliquen-27deg", "BarkerGray", "ChauchatMedale"],
 )
 def test_bagnold_profile_coarse(tutorial, settings: dict) -> None:
-    """Relative L2 error of u(z) below 1%, p(z) below 1e-4.
+    """Relative L2 error of u(z) below 2e-3, p(z) below 1e-4.
 
-    Measured: 5.1e-3 (25°), 4.6e-3 (27°, 10 s), 4.9e-3 (Barker-Gray, muInf 0.05),
-    5.1e-3 (Chauchat-Medale, lambda 1e-3 1/s).
+    Measured with the face viscosity (the default): 3.9e-4 (25°), 6.1e-4 (27°, 10 s),
+    5.3e-4 (Barker-Gray, muInf 0.05), 3.9e-4 (Chauchat-Medale, lambda 1e-3 1/s); with
+    interpolated cell viscosities (linear) they were 4.6e-3 to 5.1e-3.
     """
     case = tutorial("inclinedPlane", **{**COARSE, **settings})
     run(["granularInterFoam"], cwd=case)
     result, _ = inclined_plane.evaluate(case)
-    assert result.u_l2 < 1e-2, result
+    assert result.u_l2 < 2e-3, result
     assert result.p_l2 < 1e-4, result
 
 

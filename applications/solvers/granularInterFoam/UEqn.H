@@ -3,7 +3,7 @@
 // (see the solver's Description), transpose part explicit.
 mu = mixture.mu();
 
-const surfaceScalarField muf
+surfaceScalarField muf
 (
     "muf",
     viscosityInterpolation == "face"
@@ -16,6 +16,19 @@ const surfaceScalarField muf
   ? 1.0/fvc::interpolate(1.0/mu)
   : fvc::interpolate(mu)
 );
+
+// Coulomb walls convert their stress muW pGrain into a slip velocity with the
+// viscosity of the wall flux. It must not depend on the wall's own shear rate:
+// a viscosity mu(I) p/gammaDot of the wall face would make the wall stress
+// mu(I) p whatever the slip, so these faces take the wall cell's viscosity
+forAll(muf.boundaryField(), patchi)
+{
+    if (isA<coulombWallFrictionFvPatchVectorField>(U.boundaryField()[patchi]))
+    {
+        muf.boundaryFieldRef()[patchi] =
+            mu.boundaryField()[patchi].patchInternalField();
+    }
+}
 
 // Wall conditions (coulombWallFriction) see the viscosity of the wall flux
 forAll(mu.boundaryField(), patchi)

@@ -170,5 +170,10 @@ volScalarField mu
         IOobject::NO_READ,
         IOobject::NO_WRITE
     ),
-    mixture.mu()
+    mesh,
+    dimensionedScalar("mu", dimDynamicViscosity, 0)
 );
+// Not constructed from mixture.mu(): that registered temporary is also named
+// "mu", so this field would fail to register and the temporary would take
+// the name out of the registry when destroyed
+mu = mixture.mu();

@@ -76,6 +76,7 @@ Usage
 #include "subCycle.H"
 #include "immiscibleIncompressibleTwoPhaseMixture.H"
 #include "muI.H"
+#include "coulombWallFrictionFvPatchVectorField.H"
 #include "CMULES.H"
 #include "EulerDdtScheme.H"
 #include "localEulerDdtScheme.H"

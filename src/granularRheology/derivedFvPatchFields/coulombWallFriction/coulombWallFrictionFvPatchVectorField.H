@@ -16,8 +16,8 @@ Description
     a tangential shear stress that cannot exceed muW pGrain.
 
     A wall face sticks (no slip) where the shear stress needed to hold it,
-    mu |Ut| deltaCoeff (mu the mixture's dynamic viscosity on the face, Ut
-    the tangential velocity of the wall cell), is at most muW alpha pGrain.
+    mu |Ut| deltaCoeff (Ut the tangential velocity of the wall cell, mu the
+    viscosity of the wall flux), is at most muW alpha pGrain.
     Elsewhere it slides with the slip velocity for which the wall stress
     the momentum equation sees, mu deltaCoeff (Ut - Uwall), equals
     muW alpha pGrain, opposite to the slip. This is partialSlip with the
@@ -37,8 +37,17 @@ Description
     the Coulomb balance; it vanishes on a flat wall with no penetration and
     no variation of the normal velocity along it.
 
-    It needs the mixture viscosity registered as 'mu' (granularInterFoam
-    does this) and the granularRheology's pGrain.
+    mu is the patch value of the registered field 'mu'. granularInterFoam
+    registers the mixture viscosity under that name and, on Coulomb walls,
+    gives both the wall flux and this patch the wall cell's viscosity: a
+    viscosity evaluated with the wall face's own shear rate, mu(I) p/gammaDot,
+    would make the wall stress mu(I) p whatever the slip. It also needs the
+    granularRheology's pGrain.
+
+    Tested (validation/tests/test_coulomb_wall.py): a plug on a frictionless
+    bed between two such walls slides with the acceleration of its momentum
+    balance, g (rho'/rho)(sin(theta) - muW cos(theta) H/W), within 4e-4 for
+    muW = 0.1, and is held when muW > W tan(theta)/H.
 
 Usage
     \verbatim

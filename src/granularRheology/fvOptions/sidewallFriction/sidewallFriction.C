@@ -100,6 +100,10 @@ Foam::fv::sidewallFriction::sidewallFriction
 {
     readCoeffs();
 
+    // The fields must exist now, not only at the first time step
+    lookupField("alpha", alphaName_);
+    lookupField("pGrain", pGrainName_);
+
     Info<< "    sidewallFriction: W = " << W_ << " m, muW = " << muW_
         << ", uSlip = " << uSlip_ << " m/s, on " << fieldNames_[0]
         << " with " << pGrainName_ << " and " << alphaName_ << endl;

@@ -1,0 +1,223 @@
+"""Validation of the confined heap flow (SSH) against the semi-analytic local-μ(I) solution.
+
+Usage: ``python -m granular_validation.ssh <case> [--time T] [--tolerance TOL] [--hc-tolerance TOL]``
+
+Reads the case's ``system/caseSettings`` (θ, H, W, muW and the rheology), the
+``profile`` sets of the latest (or given) time and the granular diagnostics,
+and compares:
+
+- u(y), y the depth below the free surface, with the semi-analytic profile of
+  design.md §1.4 (μ(I(y)) = tanθ − μw y/W, integrated up from hc; relative L2
+  over the granular column);
+- the flowing depth, measured by :func:`flowing_depth`, with
+  hc = W (tanθ − μs)/μw (Taberlet et al. PRL 2003; Jop et al. JFM 2005).
+
+Writes ``<case>/validation/profile.png`` (u(y) in linear and log scales),
+``report.md`` and ``errors.csv``. With ``--tolerance`` / ``--hc-tolerance`` it exits 1
+when the L2 error of u / the relative error of hc exceeds them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import numpy.typing as npt
+import pandas as pd
+
+from . import analytic, compare, foamio, steady
+from .caseinfo import friction_law, read_case_settings
+
+#: Velocities between these fractions of the surface velocity define the toe of the
+#: flowing layer from which hc is extrapolated (see :func:`flowing_depth`)
+HC_WINDOW = (0.01, 0.1)
+
+#: What the log-scale plot and the report say about the static zone
+NO_CREEP_NOTE = ("Below hc a local rheology gives a static zone (here only the regularisation's "
+                 "creep); the exponential creep tail measured in heaps (Richard et al. PRL 2008) "
+                 "needs a nonlocal rheology.")
+
+
+@dataclass(frozen=True)
+class HeapParameters:
+    """What the semi-analytic solution needs, from a case's caseSettings."""
+
+    theta: float
+    H: float
+    W: float
+    muW: float
+    d: float
+    rho_s: float
+    phi: float
+    g: float
+    rho_ambient: float
+    law: analytic.FrictionLaw
+
+    @classmethod
+    def from_settings(cls, settings: dict[str, float | str]) -> HeapParameters:
+        return cls(theta=math.radians(float(settings["theta"])), H=float(settings["H"]),
+                   W=float(settings["W"]), muW=float(settings["muW"]), d=float(settings["d"]),
+                   rho_s=float(settings["rhoS"]), phi=float(settings["phi"]),
+                   g=float(settings["g0"]), rho_ambient=float(settings.get("rhoAir", 0.0)),
+                   law=friction_law(settings))
+
+    @property
+    def hc(self) -> float:
+        """hc = W (tanθ − μs)/μw."""
+        return analytic.ssh_flowing_depth(self.W, self.theta, self.law.mu_static, self.muW)
+
+    def velocity(self, depth: npt.ArrayLike) -> np.ndarray:
+        """Semi-analytic u at the given depths below the surface."""
+        return np.asarray(analytic.ssh_velocity_profile(
+            depth, self.W, self.theta, self.muW, self.law, self.d, self.rho_s, self.phi,
+            self.g, self.rho_ambient), dtype=float)
+
+
+def flowing_depth(depth: npt.ArrayLike, u: npt.ArrayLike,
+                  window: tuple[float, float] = HC_WINDOW) -> float:
+    """Depth where the flowing layer ends, from a velocity profile.
+
+    Near hc the local μ(I) law is linear in I and the pressure nearly constant, so the
+    shear rate vanishes linearly and ``u ≈ C (hc − y)²``: sqrt(u) is fitted by a straight
+    line over the samples with ``window[0] < u/u_surface < window[1]`` and extrapolated to
+    zero. On the semi-analytic profile sampled at 40 or 80 points this recovers hc within
+    0.3 %.  Raises ValueError with fewer than 2 samples in the window.
+    """
+    y, v = np.asarray(depth, dtype=float), np.asarray(u, dtype=float)
+    if not (np.isfinite(y).all() and np.isfinite(v).all()):
+        raise ValueError("the profile contains NaN or inf")
+    u_surface = float(v[np.argmin(y)])
+    if u_surface <= 0:
+        raise ValueError(f"surface velocity {u_surface} <= 0: no flowing layer")
+    toe = (v > window[0] * u_surface) & (v < window[1] * u_surface)
+    if toe.sum() < 2:
+        raise ValueError(f"only {int(toe.sum())} samples with {window[0]:g} < u/u(0) < "
+                         f"{window[1]:g}: the flowing layer is not resolved")
+    slope, intercept = np.polyfit(y[toe], np.sqrt(v[toe]), 1)
+    if slope >= 0:
+        raise ValueError("sqrt(u) does not decrease with depth at the toe of the layer")
+    return float(-intercept / slope)
+
+
+@dataclass(frozen=True)
+class HeapResult:
+    """A run against the semi-analytic solution."""
+
+    time: float
+    nz: int
+    hc_formula: float
+    hc_simulated: float
+    hc_error: float
+    u_l2: float
+    u_max: float
+    u_surface: float
+    u_surface_exact: float
+    static_zone_max_u: float
+    steady: bool
+
+
+def evaluate(case: str | Path, time: str | None = None) -> tuple[HeapResult, pd.DataFrame]:
+    """Compare the profile of ``case`` at ``time`` (latest by default) with the solution."""
+    case = Path(case)
+    settings = read_case_settings(case)
+    prm = HeapParameters.from_settings(settings)
+    hc = prm.hc
+    if hc >= prm.H:
+        raise foamio.FoamOutputError(f"{case}: hc = {hc:.4g} m >= H = {prm.H:.4g} m, "
+                                     "no static zone: make H deeper")
+    profile = foamio.read_sets(case, "profile", time=time)
+    t_used = time if time is not None else foamio.latest_time(case / "postProcessing" / "profile")
+
+    z = profile["z"].to_numpy()
+    grains = z < prm.H
+    if grains.sum() < 4:
+        raise foamio.FoamOutputError(f"{case}: fewer than 4 samples inside the granular layer")
+    y = prm.H - z[grains]
+    u = profile["U_0"].to_numpy()[grains]
+    u_ex = prm.velocity(y)
+    hc_sim = flowing_depth(y, u)
+
+    history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    t_hist, u_hist = history["Time"].to_numpy(), history["maxMagU"].to_numpy()
+    window = 0.1 * float(t_hist[-1])
+
+    result = HeapResult(
+        time=float(t_used), nz=int(settings["nz"]), hc_formula=hc, hc_simulated=hc_sim,
+        hc_error=hc_sim / hc - 1.0,
+        u_l2=compare.relative_l2(u, u_ex), u_max=compare.max_relative_error(u, u_ex),
+        u_surface=float(u[np.argmin(y)]), u_surface_exact=float(u_ex[np.argmin(y)]),
+        static_zone_max_u=float(np.abs(u[y > hc]).max()) if (y > hc).any() else 0.0,
+        steady=steady.is_steady(t_hist, u_hist, window, 1e-4),
+    )
+    return result, pd.DataFrame({"y": y, "u": u, "u_exact": u_ex})
+
+
+def write_outputs(case: Path, result: HeapResult, table: pd.DataFrame) -> Path:
+    """Plot, csv and markdown report in ``<case>/validation``."""
+    from . import plots, report  # matplotlib only when plotting
+
+    prm = HeapParameters.from_settings(read_case_settings(case))
+    out = case / "validation"
+    out.mkdir(exist_ok=True)
+    y_fine = np.linspace(0.0, prm.H, 400)
+    png = plots.plot_heap_profile(
+        table["y"].to_numpy(), table["u"].to_numpy(), (y_fine, prm.velocity(y_fine)),
+        result.hc_formula, out / "profile.png", hc_simulated=result.hc_simulated,
+        title=(f"Confined heap flow, θ = {math.degrees(prm.theta):g}°, W = {prm.W * 1e3:g} mm, "
+               f"μw = {prm.muW:.3g}, nz = {result.nz}, t = {result.time:g} s"),
+        note=NO_CREEP_NOTE)
+    errors = pd.DataFrame([{
+        "nz": result.nz, "time [s]": result.time, "L2(u)": result.u_l2, "max(u)": result.u_max,
+        "hc formula [m]": result.hc_formula, "hc simulated [m]": result.hc_simulated,
+        "hc error": result.hc_error, "u(0) [m/s]": result.u_surface,
+        "u(0) exact [m/s]": result.u_surface_exact,
+        "max u below hc [m/s]": result.static_zone_max_u, "steady (1e-4)": result.steady,
+    }])
+    errors.to_csv(out / "errors.csv", index=False)
+    report.write_markdown_report(
+        out / "report.md", "Confined heap flow (SSH), quasi-2D",
+        tables=[("Against the semi-analytic solution (design.md §1.4)", errors)],
+        figures=[("u against depth, linear and log", png.name)],
+        notes=["hc simulated: sqrt(u) extrapolated to zero over the samples with "
+               f"{HC_WINDOW[0]:g} < u/u(0) < {HC_WINDOW[1]:g} (flowing_depth).",
+               "The grain pressure in the solution includes the air's buoyancy: "
+               "(phi rhoS - rhoAir) g cos(theta) y.", NO_CREEP_NOTE],
+    )
+    return png
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("case", type=Path)
+    parser.add_argument("--time", default=None)
+    parser.add_argument("--tolerance", type=float, default=None,
+                        help="largest relative L2 error of u")
+    parser.add_argument("--hc-tolerance", type=float, default=None,
+                        help="largest relative error of hc")
+    parser.add_argument("--no-plot", action="store_true")
+    args = parser.parse_args(argv)
+    result, table = evaluate(args.case, args.time)
+    if not args.no_plot:
+        print(f"plot: {write_outputs(args.case, result, table)}")
+    print(f"nz {result.nz}, t {result.time:g} s: relative L2 error of u {result.u_l2:.3e}, "
+          f"max {result.u_max:.3e}; hc {result.hc_simulated * 1e3:.4f} mm simulated, "
+          f"{result.hc_formula * 1e3:.4f} mm formula ({result.hc_error:+.2%}); "
+          f"u(0) {result.u_surface:.5f} m/s (exact {result.u_surface_exact:.5f}); "
+          f"max u below hc {result.static_zone_max_u:.2e} m/s; "
+          f"{'steady' if result.steady else 'NOT steady'}")
+    failed = False
+    if args.tolerance is not None and not result.u_l2 <= args.tolerance:
+        print(f"FAILED: relative L2 error of u {result.u_l2:.3e} > {args.tolerance:g}")
+        failed = True
+    if args.hc_tolerance is not None and not abs(result.hc_error) <= args.hc_tolerance:
+        print(f"FAILED: relative error of hc {result.hc_error:+.3e} beyond {args.hc_tolerance:g}")
+        failed = True
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,54 @@
+"""Confined heap flow (SSH), quasi-2D: flowing depth and profile against the local-μ(I) solution."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from conftest import run
+from granular_validation import analytic, ssh
+
+
+def test_quasi2d_heap(tutorial) -> None:
+    """Steady heap flow of the tutorial's defaults (θ 25°, W 100 d, H 40 d, nz 40): hc
+    within 1 % of W (tanθ − μs)/μw, u(y) within 0.5 % (relative L2).
+
+    Measured: hc +0.11 %, L2(u) 6.5e-4; the static zone below hc moves at the
+    regularisation's creep only (7.4e-6 m/s, 5e-5 of the surface velocity). Other widths
+    and angles: scripts/ssh-flowing-depth-study (8 of 9 settings within 1.1 %).
+    """
+    case = tutorial("SSH")
+    run(["granularInterFoam"], cwd=case)
+    result, _ = ssh.evaluate(case)
+    assert result.steady, result
+    assert abs(result.hc_error) < 1e-2, result
+    assert result.u_l2 < 5e-3, result
+    assert result.static_zone_max_u < 1e-4 * result.u_surface, result
+
+
+def _law() -> analytic.JopLaw:
+    return analytic.JopLaw(math.tan(math.radians(20.9)), math.tan(math.radians(32.76)), 0.279)
+
+
+@pytest.mark.parametrize("n", [40, 80])
+def test_flowing_depth_estimator_on_exact_profile(n: int) -> None:
+    """On the semi-analytic profile sampled at cell centres the estimator is within 0.3 %."""
+    law, theta, W = _law(), math.radians(25), 0.05
+    hc = analytic.ssh_flowing_depth(W, theta, law.mu_static, law.mu_static)
+    H = 0.02
+    y = H - (np.arange(n) + 0.5) * H / n
+    u = np.asarray(analytic.ssh_velocity_profile(y, W, theta, law.mu_static, law, 5e-4, 2450,
+                                                 0.6, 9.81, 1.0))
+    assert abs(ssh.flowing_depth(y, u) / hc - 1) < 3e-3
+
+
+def test_flowing_depth_estimator_rejects_unresolved_profiles() -> None:
+    y = np.linspace(0, 0.01, 5)
+    with pytest.raises(ValueError, match="not resolved"):
+        ssh.flowing_depth(y, np.array([1.0, 0.5, 0.2, 0.0, 0.0]))
+    with pytest.raises(ValueError, match="NaN"):
+        ssh.flowing_depth(y, np.array([1.0, np.nan, 0.2, 0.0, 0.0]))
+    with pytest.raises(ValueError, match="no flowing layer"):
+        ssh.flowing_depth(y, np.zeros(5))
