@@ -14,7 +14,9 @@ Modules (import them explicitly; ``plots`` pulls in matplotlib):
 * :mod:`granular_validation.inclined_plane`, :mod:`~granular_validation.convergence`,
   :mod:`~granular_validation.flow_rule` -- the inclined plane and its studies;
 * :mod:`granular_validation.ssh`, :mod:`~granular_validation.heap_study` -- the confined
-  heap flow and its flowing-depth study.
+  heap flow and its flowing-depth study;
+* :mod:`granular_validation.reliability` -- runs the reliability tests and writes
+  ``validation/RELIABILITY.md``.
 """
 
 __version__ = "0.1.0"

@@ -1,0 +1,332 @@
+"""Reliability report: ``python -m granular_validation.reliability [OUT]``.
+
+Runs the reliability tests of the suite (every bad input, restart, 2-rank equivalence,
+hydrostatic start, the solver smoke case) with pytest, reads their outcomes and
+durations from pytest's junit XML and writes ``OUT`` (default
+``validation/RELIABILITY.md``): the machine, a table of every bad input tried (file,
+keyword, change, result), the tolerance each other test asserts and what it measured
+(from the test's docstring, so no figure is copied here), and the durations. The report
+is written even when a test fails; the exit status is then 1.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from datetime import datetime
+from pathlib import Path
+from types import ModuleType
+
+import pandas as pd
+
+from . import report
+
+VALIDATION_DIR = Path(__file__).resolve().parents[1]
+TESTS_DIR = VALIDATION_DIR / "tests"
+DEFAULT_OUTPUT = VALIDATION_DIR / "RELIABILITY.md"
+
+#: The tests run, relative to ``validation/`` (of the Coulomb wall only its bad input)
+TESTS = (
+    "tests/test_bad_input.py",
+    "tests/test_coulomb_wall.py::test_bad_wall_friction_stops_before_first_step",
+    "tests/test_reliability.py",
+    "tests/test_solver_smoke.py",
+)
+
+#: Command that regenerates the report, from the repository root
+COMMAND = "scripts/reliability-report"
+
+FAILED = ("FAIL", "ERROR")
+
+#: Column of the tolerance table
+ASSERTS = "asserts (tolerance, measured value: the test's docstring)"
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    """One ``testcase`` of a junit XML report."""
+
+    module: str          #: test module, e.g. ``test_bad_input`` (empty for collection errors)
+    function: str        #: test function
+    param: str | None    #: parametrize id, None when the test is not parametrized
+    outcome: str         #: ``pass``, ``FAIL``, ``ERROR`` or ``skip``
+    duration: float      #: setup, call and teardown [s]
+    message: str = ""    #: first line of the failure, error or skip message
+
+    @property
+    def test_id(self) -> str:
+        """``function[param]``, as pytest names the test."""
+        return self.function if self.param is None else f"{self.function}[{self.param}]"
+
+    @property
+    def failed(self) -> bool:
+        return self.outcome in FAILED
+
+
+@dataclass(frozen=True)
+class BadInput:
+    """What a bad-input test changes: the file (``<case>/<path>``), the keyword its error
+    message must name, and the change itself."""
+
+    file: str
+    keyword: str
+    change: str
+
+
+def parse_junit(xml_text: str) -> list[CaseResult]:
+    """The test cases of a pytest junit XML report, in the order they ran."""
+    results = []
+    for case in ET.fromstring(xml_text).iter("testcase"):
+        function, bracket, param = case.get("name", "").partition("[")
+        outcome, message = "pass", ""
+        for tag, word in (("failure", "FAIL"), ("error", "ERROR"), ("skipped", "skip")):
+            child = case.find(tag)
+            if child is not None:
+                outcome = word
+                message = (child.get("message") or child.text or "").strip().split("\n")[0]
+                break
+        results.append(CaseResult(module=case.get("classname", "").rpartition(".")[2],
+                                  function=function,
+                                  param=param.removesuffix("]") if bracket else None,
+                                  outcome=outcome, duration=float(case.get("time", "0")),
+                                  message=message))
+    return results
+
+
+def import_test_module(name: str) -> ModuleType:
+    """A module of ``validation/tests``, imported as pytest does (``tests/`` on
+    ``sys.path``, so that its ``from conftest import ...`` works)."""
+    if str(TESTS_DIR) not in sys.path:
+        sys.path.insert(0, str(TESTS_DIR))
+    return importlib.import_module(name)
+
+
+def _row(table: Sequence[tuple], test_id: str) -> tuple:
+    """The row of a parametrize table whose first item (its pytest id) is ``test_id``."""
+    rows = {row[0]: row for row in table}
+    if test_id not in rows:
+        raise KeyError(f"{test_id!r} is not in the test's parametrize table")
+    return rows[test_id]
+
+
+def _split_id(test_id: str, n: int) -> list[str]:
+    """The ``n`` values of an inline parametrization from its pytest id ``v1-v2-...``.
+
+    Only the last value may contain ``-`` (a negative number: ``h--0.01``)."""
+    values = test_id.split("-", n - 1)
+    if len(values) != n:
+        raise ValueError(f"test id {test_id!r} does not have {n} values")
+    return values
+
+
+def _change(entry: str, value: str | None) -> str:
+    return f"{entry} removed" if value is None else f"{entry} = {value}"
+
+
+def _bad_rheology(test_id: str) -> BadInput:
+    module = import_test_module("test_bad_input")
+    _, entries, keyword = _row(module.BAD_RHEOLOGY, test_id)
+    return BadInput(f"rheologyTest/{module.DICT}", keyword.strip("'"),
+                    ", ".join(_change(f"rheology.{k}", v) for k, v in entries.items()))
+
+
+def _bad_solver_input(test_id: str) -> BadInput:
+    _, case, file, entry, value, keyword = _row(
+        import_test_module("test_bad_input").BAD_SOLVER_INPUT, test_id)
+    return BadInput(f"{case}/{file}", keyword, _change(entry, value))
+
+
+def _bad_case_settings(test_id: str) -> BadInput:
+    case, entry, value = _split_id(test_id, 3)
+    return BadInput(f"{case}/system/caseSettings", entry, _change(entry, value))
+
+
+def _bad_wall_friction(test_id: str) -> BadInput:
+    entry, value = _split_id(test_id, 2)
+    # pytest writes the value None (entry removed) as "None"; "none" is a word for a number
+    return BadInput("coulombPlug/0/U", entry,
+                    _change(f"boundaryField.sideWalls.{entry}", None if value == "None" else value))
+
+
+#: The bad-input tests and how to read, from a test id, what each one changes
+BAD_INPUT_TESTS: dict[str, Callable[[str], BadInput]] = {
+    "test_bad_rheology_entry": _bad_rheology,
+    "test_solver_stops_before_first_step": _bad_solver_input,
+    "test_bad_case_settings": _bad_case_settings,
+    "test_bad_wall_friction_stops_before_first_step": _bad_wall_friction,
+}
+
+
+def is_bad_input(result: CaseResult) -> bool:
+    return result.function in BAD_INPUT_TESTS and result.param is not None
+
+
+def _qualified(result: CaseResult, name: str) -> str:
+    """``module.py::name`` (just ``name`` for a collection error, which has no module)."""
+    return f"{result.module}.py::{name}" if result.module else name
+
+
+def docstring(module: str, function: str) -> str:
+    """The docstring of a test function on one line, or its name in words without one."""
+    test = getattr(import_test_module(module), function, None) if module else None
+    doc = inspect.getdoc(test) if test is not None else None
+    return " ".join(doc.split()) if doc else function.removeprefix("test_").replace("_", " ")
+
+
+def bad_input_table(results: Sequence[CaseResult]) -> pd.DataFrame:
+    """One row per bad input tried: test id, file, keyword, change, result, duration."""
+    rows = []
+    for r in filter(is_bad_input, results):
+        bad = BAD_INPUT_TESTS[r.function](r.param)
+        rows.append({"test id": r.test_id, "file": bad.file, "keyword": bad.keyword,
+                     "change": bad.change, "result": r.outcome, "time [s]": r.duration})
+    return pd.DataFrame(rows, columns=["test id", "file", "keyword", "change", "result",
+                                       "time [s]"])
+
+
+def tolerance_table(results: Sequence[CaseResult]) -> pd.DataFrame:
+    """The other tests: what each asserts and measured (its docstring), result, duration."""
+    rows = [{"test": _qualified(r, r.test_id), ASSERTS: docstring(r.module, r.function),
+             "result": r.outcome, "time [s]": r.duration}
+            for r in results if not is_bad_input(r)]
+    return pd.DataFrame(rows, columns=["test", ASSERTS, "result", "time [s]"])
+
+
+def duration_table(results: Sequence[CaseResult]) -> pd.DataFrame:
+    """Per test function (its parametrizations together): runs, failures, total and
+    longest duration, and a last row ``all``."""
+    frame = pd.DataFrame({"test": [_qualified(r, r.function) for r in results],
+                          "failed": [int(r.failed) for r in results],
+                          "time": [r.duration for r in results]})
+    table = frame.groupby("test", sort=False).agg(
+        runs=("time", "size"), failed=("failed", "sum"),
+        **{"total [s]": ("time", "sum"), "longest [s]": ("time", "max")})
+    table.loc["all"] = [len(frame), frame["failed"].sum(), frame["time"].sum(),
+                        frame["time"].max() if len(frame) else 0.0]
+    return table.astype({"runs": int, "failed": int})
+
+
+def cpu_model() -> str:
+    """The CPU's ``model name`` in /proc/cpuinfo (else what ``platform`` knows)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            key, _, value = line.partition(":")
+            if key.strip() == "model name":
+                return value.strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def openfoam_version() -> str:
+    """``foamVersion`` when it is on PATH, else ``WM_PROJECT_VERSION``."""
+    if shutil.which("foamVersion"):
+        proc = subprocess.run(["foamVersion"], capture_output=True, text=True)
+        if proc.returncode == 0 and proc.stdout.strip():
+            return proc.stdout.strip()
+    version = os.environ.get("WM_PROJECT_VERSION")
+    return f"OpenFOAM {version} (WM_PROJECT_VERSION)" if version else "unknown (not sourced)"
+
+
+def git_commit() -> str:
+    """Short commit of the project, with a mark when the working tree has changes."""
+    def git(*args: str) -> str:
+        proc = subprocess.run(["git", "-C", str(VALIDATION_DIR.parent), *args],
+                              capture_output=True, text=True)
+        return proc.stdout.strip() if proc.returncode == 0 else ""
+    commit = git("rev-parse", "--short", "HEAD")
+    if not commit:
+        return "unknown"
+    return commit + (" with uncommitted changes" if git("status", "--porcelain") else "")
+
+
+def machine_info() -> dict[str, str]:
+    """The date and the machine: CPU, cores, OpenFOAM, Python and pytest versions, commit."""
+    import pytest
+
+    return {"date": datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"),
+            "CPU": cpu_model(), "cores": str(os.cpu_count()),
+            "OpenFOAM": openfoam_version(), "Python": platform.python_version(),
+            "pytest": pytest.__version__, "granularInterFoam commit": git_commit()}
+
+
+def pytest_command(junit: Path) -> list[str]:
+    return [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
+            f"--junitxml={junit}", *TESTS]
+
+
+def run_tests(junit: Path) -> tuple[int, float]:
+    """Run :data:`TESTS` in ``validation/`` (output to the terminal), writing the junit
+    XML to ``junit``; returns pytest's exit status and the wall time [s]."""
+    start = time.monotonic()
+    proc = subprocess.run(pytest_command(junit), cwd=VALIDATION_DIR)
+    return proc.returncode, time.monotonic() - start
+
+
+def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, str],
+                 wall_time: float, returncode: int) -> Path:
+    """Write the reliability report of ``results`` to ``path``; returns the path."""
+    bad = bad_input_table(results)
+    n_failed = sum(r.failed for r in results)
+    run = {**machine,
+           "tests run": str(len(results)),
+           "result": "all pass" if n_failed == 0 and returncode == 0
+                     else f"FAIL: {n_failed} failed, pytest exit status {returncode}",
+           "wall time of the run [s]": f"{wall_time:.1f}",
+           "sum of the test durations [s]": f"{sum(r.duration for r in results):.1f}"}
+    n_rejected = int((bad["result"] == "pass").sum())
+    notes = [f"Regenerate with `{COMMAND}` from the repository root (optional argument: "
+             f"the output file, default `validation/RELIABILITY.md`). It runs "
+             f"`python -m pytest -q -p no:cacheprovider --junitxml=<tmp> {' '.join(TESTS)}` "
+             "in `validation/` and reads the junit XML; it writes the report even when a "
+             "test fails, and then exits with status 1.",
+             "A bad input passes when the run stops with an error naming the file and the "
+             "keyword: the solver and the test application with a FatalIOError before "
+             "their first time step, a tutorial's Allrun (caseSettings) before meshing. "
+             "Files are `<case>/<path>`: the cases are the tutorials "
+             "(`tutorials/granularInterFoam/`) and the test cases (`validation/tests/cases/`).",
+             "Durations are pytest's (setup, run and teardown of each test): the first test "
+             "of a module also pays for its shared fixtures, e.g. the mesh of the bad "
+             "rheology inputs."]
+    notes += [f"{r.outcome} `{r.test_id}`: {r.message}" for r in results
+              if r.outcome != "pass"]
+    return report.write_markdown_report(
+        path, "granularInterFoam: reliability",
+        tables=[("Machine and run", pd.DataFrame(run.items(), columns=["item", "value"])),
+                (f"Bad inputs: {len(bad)} tried, {n_rejected} stopped as required", bad),
+                ("Tolerances asserted and values measured", tolerance_table(results)),
+                ("Durations per test function (its parametrizations together)",
+                 duration_table(results))],
+        notes=notes, float_format="{:.2f}")
+
+
+def main(argv: list[str]) -> int:
+    out = Path(argv[0]) if argv else DEFAULT_OUTPUT
+    machine = machine_info()
+    with tempfile.TemporaryDirectory() as tmp:
+        junit = Path(tmp) / "junit.xml"
+        returncode, wall_time = run_tests(junit)
+        if not junit.is_file():
+            print(f"pytest (exit status {returncode}) wrote no junit XML: no report",
+                  file=sys.stderr)
+            return 1
+        results = parse_junit(junit.read_text())
+    write_report(out, results, machine, wall_time, returncode)
+    failed = [r.test_id for r in results if r.failed]
+    print(f"{out}: {len(results)} tests, {len(bad_input_table(results))} bad inputs, "
+          f"{len(failed)} failed, {wall_time:.1f} s")
+    return 1 if failed or returncode != 0 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

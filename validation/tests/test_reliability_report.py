@@ -1,0 +1,119 @@
+"""Unit tests of granular_validation.reliability on a synthetic junit XML (no OpenFOAM run)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from granular_validation import reliability
+
+JUNIT = """<?xml version="1.0" encoding="utf-8"?>
+<testsuites name="pytest tests"><testsuite name="pytest" errors="1" failures="1" skipped="0"
+ tests="7" time="6.1">
+<testcase classname="tests.test_bad_input" name="test_valid_input_is_read" time="0.700" />
+<testcase classname="tests.test_bad_input" name="test_bad_rheology_entry[missing d]" time="0.250" />
+<testcase classname="tests.test_bad_input"
+ name="test_solver_stops_before_first_step[side-wall width missing]" time="1.250">
+ <failure message="AssertionError: side-wall width missing: solver ran&#10;assert 0 != 0">trace</failure>
+</testcase>
+<testcase classname="tests.test_bad_input" name="test_bad_case_settings[inclinedPlane-h--0.01]"
+ time="0.300" />
+<testcase classname="tests.test_coulomb_wall"
+ name="test_bad_wall_friction_stops_before_first_step[muW-None]" time="0.400" />
+<testcase classname="tests.test_reliability" name="test_restart_from_latest_time" time="2.000" />
+<testcase classname="tests.test_reliability" name="test_parallel_equals_serial" time="1.200">
+ <error message="failed on setup with &quot;mpirun not found&quot;">trace</error>
+</testcase>
+</testsuite></testsuites>
+"""
+
+
+@pytest.fixture
+def results() -> list[reliability.CaseResult]:
+    return reliability.parse_junit(JUNIT)
+
+
+def test_parse_junit(results: list[reliability.CaseResult]) -> None:
+    assert [r.outcome for r in results] == ["pass", "pass", "FAIL", "pass", "pass", "pass", "ERROR"]
+    failure = results[2]
+    assert (failure.module, failure.function, failure.param) == (
+        "test_bad_input", "test_solver_stops_before_first_step", "side-wall width missing")
+    assert failure.test_id == "test_solver_stops_before_first_step[side-wall width missing]"
+    assert failure.duration == 1.25 and failure.failed
+    assert failure.message == "AssertionError: side-wall width missing: solver ran"
+    assert results[0].param is None and results[0].test_id == "test_valid_input_is_read"
+    assert results[6].message == 'failed on setup with "mpirun not found"'
+
+
+def test_bad_input_table(results: list[reliability.CaseResult]) -> None:
+    table = reliability.bad_input_table(results)
+    assert list(table["file"]) == ["rheologyTest/constant/rheologyTest",
+                                   "SSH/constant/fvOptions",
+                                   "inclinedPlane/system/caseSettings", "coulombPlug/0/U"]
+    assert list(table["keyword"]) == ["d", "W", "h", "muW"]
+    assert list(table["change"]) == ["rheology.d removed",
+                                     "sidewallFriction.sidewallFrictionCoeffs.W removed",
+                                     "h = -0.01", "boundaryField.sideWalls.muW removed"]
+    assert list(table["result"]) == ["pass", "FAIL", "pass", "pass"]
+    assert table["time [s]"].sum() == pytest.approx(2.2)
+
+
+def test_every_parametrized_bad_input_is_described() -> None:
+    module = reliability.import_test_module("test_bad_input")
+    ids = {"test_bad_rheology_entry": [row[0] for row in module.BAD_RHEOLOGY],
+           "test_solver_stops_before_first_step": [row[0] for row in module.BAD_SOLVER_INPUT]}
+    results = [reliability.CaseResult("test_bad_input", f, i, "pass", 0.1)
+               for f, table in ids.items() for i in table]
+    table = reliability.bad_input_table(results)
+    assert len(table) == len(module.BAD_RHEOLOGY) + len(module.BAD_SOLVER_INPUT)
+    assert table["keyword"].str.len().min() > 0 and not table["keyword"].str.contains("'").any()
+    with pytest.raises(KeyError, match="not in the test's parametrize table"):
+        reliability.bad_input_table([reliability.CaseResult(
+            "test_bad_input", "test_bad_rheology_entry", "no such row", "pass", 0.1)])
+
+
+def test_tolerance_table_takes_the_docstrings(results: list[reliability.CaseResult]) -> None:
+    table = reliability.tolerance_table(results)
+    assert list(table["test"]) == ["test_bad_input.py::test_valid_input_is_read",
+                                   "test_reliability.py::test_restart_from_latest_time",
+                                   "test_reliability.py::test_parallel_equals_serial"]
+    asserts = list(table[reliability.ASSERTS])
+    assert asserts[0] == "valid input is read"  # no docstring: the name in words
+    assert asserts[1] == reliability.docstring("test_reliability", "test_restart_from_latest_time")
+    assert "1e-8" in asserts[1] and "\n" not in asserts[1]
+    assert list(table["result"]) == ["pass", "pass", "ERROR"]
+
+
+def test_duration_table(results: list[reliability.CaseResult]) -> None:
+    table = reliability.duration_table(results)
+    assert table.loc["test_reliability.py::test_restart_from_latest_time", "runs"] == 1
+    assert table.loc["all", "runs"] == 7 and table.loc["all", "failed"] == 2
+    assert table.loc["all", "total [s]"] == pytest.approx(6.1)
+    assert table.loc["all", "longest [s]"] == 2.0
+
+
+def test_write_report(tmp_path: Path, results: list[reliability.CaseResult]) -> None:
+    machine = {"date": "2024-01-01 12:00 UTC", "CPU": "Test CPU", "cores": "2"}
+    out = reliability.write_report(tmp_path / "RELIABILITY.md", results, machine,
+                                   wall_time=6.5, returncode=1)
+    text = out.read_text()
+    assert text.startswith("# granularInterFoam: reliability\n")
+    assert "| CPU | Test CPU |" in text and "| wall time of the run [s] | 6.5 |" in text
+    assert "FAIL: 2 failed, pytest exit status 1" in text
+    assert "**Bad inputs: 4 tried, 3 stopped as required**" in text
+    assert "| test_bad_case_settings[inclinedPlane-h--0.01] | inclinedPlane/system/caseSettings" in text
+    assert "`scripts/reliability-report`" in text
+    assert "- FAIL `test_solver_stops_before_first_step[side-wall width missing]`" in text
+
+
+def test_main_writes_the_report_and_fails_with_a_failed_test(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    def fake_run(junit: Path) -> tuple[int, float]:
+        junit.write_text(JUNIT)
+        return 1, 6.5
+
+    monkeypatch.setattr(reliability, "run_tests", fake_run)
+    out = tmp_path / "RELIABILITY.md"
+    assert reliability.main([str(out)]) == 1
+    assert "| result | FAIL: 2 failed, pytest exit status 1 |" in out.read_text()
