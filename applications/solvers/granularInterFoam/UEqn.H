@@ -43,7 +43,7 @@ fvVectorMatrix UEqn
   + fvc::laplacian((stressImplicitFactor - 1)*muf, U)
   - fvc::div
     (
-        mu*dev2(T(fvc::grad(U))),
+        mu*dev2(T(rheology.gradU())),   // grad(U) of this corrector
         "div(((rho*nuEff)*dev2(T(grad(U)))))"     // interFoam's scheme name
     )
  ==

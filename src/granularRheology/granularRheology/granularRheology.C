@@ -10,7 +10,7 @@ License
 #include "granularRheology.H"
 #include "granularInput.H"
 #include "fvcGrad.H"
-#include "fvcSnGrad.H"
+#include "uncorrectedSnGrad.H"
 #include "surfaceInterpolate.H"
 #include "fvMesh.H"
 
@@ -156,7 +156,8 @@ void Foam::granularRheology::updateStatistics()
 
 void Foam::granularRheology::update()
 {
-    gammaDot_ = sqrt(2.0)*mag(symm(fvc::grad(U_)));
+    gradU_ = fvc::grad(U_);
+    gammaDot_ = sqrt(2.0)*mag(symm(gradU_));
 
     evaluate
     (
@@ -210,6 +211,20 @@ Foam::granularRheology::granularRheology
     pName_("p"),
     ghName_("gh"),
     pGrain_(makeField("pGrain", U.mesh(), dimPressure, 0)),
+    gradU_
+    (
+        IOobject
+        (
+            "granularRheology:gradU",
+            U.mesh().time().timeName(),
+            U.mesh(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        U.mesh(),
+        dimensionedTensor("gradU", dimless/dimTime, Zero)
+    ),
     gammaDot_(makeField("gammaDot", U.mesh(), dimless/dimTime, 0)),
     I_(makeField("I", U.mesh(), dimless, 0)),
     muI_(makeField("muI", U.mesh(), dimless, 0)),
@@ -238,9 +253,19 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::etaFace() const
 {
     const fvMesh& mesh = U_.mesh();
 
+    // The normal derivative across the face, with the non-orthogonal
+    // correction of the corrected snGrad scheme from the same cell gradient
     const surfaceVectorField nf(mesh.Sf()/mesh.magSf());
-    surfaceTensorField gradUf(fvc::interpolate(fvc::grad(U_)));
-    gradUf += nf*(fvc::snGrad(U_) - (nf & gradUf));
+    surfaceTensorField gradUf(fvc::interpolate(gradU_));
+    const surfaceVectorField snGradU
+    (
+        fv::uncorrectedSnGrad<vector>::snGrad
+        (
+            U_, mesh.nonOrthDeltaCoeffs(), "snGrad(U)"
+        )
+      + (mesh.nonOrthCorrectionVectors() & gradUf)
+    );
+    gradUf += nf*(snGradU - (nf & gradUf));
 
     const surfaceScalarField gammaDotf(sqrt(2.0)*mag(symm(gradUf)));
     const surfaceScalarField pGrainf(fvc::interpolate(pGrain_));

@@ -138,6 +138,11 @@ private:
         word ghName_;
 
         volScalarField pGrain_;
+
+        //- Velocity gradient of the last update, shared with etaFace() and
+        //  the solver's explicit stress so that it is computed once
+        volTensorField gradU_;
+
         volScalarField gammaDot_;
         volScalarField I_;
         volScalarField muI_;
@@ -239,6 +244,9 @@ public:
 
             const volScalarField& pGrain() const { return pGrain_; }
             const volScalarField& gammaDot() const { return gammaDot_; }
+
+            //- grad(U) of the last correct() (scheme grad(U))
+            const volTensorField& gradU() const { return gradU_; }
             const volScalarField& I() const { return I_; }
             const volScalarField& muI() const { return muI_; }
             const volScalarField& yielded() const { return yielded_; }
@@ -255,7 +263,8 @@ public:
             //  normal part replaced by the difference across the face, so
             //  that the stress a face carries follows mu(I) p of that face:
             //  interpolating cell viscosities instead overestimates it where
-            //  eta varies steeply (near a yield surface, at a free surface)
+            //  eta varies steeply (near a yield surface, at a free surface).
+            //  Uses the velocity gradient of the last correct().
             tmp<surfaceScalarField> etaFace() const;
 
             //- Its values on a patch
