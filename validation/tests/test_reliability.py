@@ -1,4 +1,4 @@
-"""Restart and parallel runs of the inclined plane give the uninterrupted serial result."""
+"""Restart and parallel runs of the inclined plane and the heap flow give the uninterrupted serial result."""
 
 from __future__ import annotations
 
@@ -6,11 +6,18 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from conftest import run, set_entry
 from granular_validation import foamio
 
-SETTINGS = dict(nz=16, nzAir=4, endTime=6, writeInterval=1)
+#: Per tutorial: settings of a 6 s run written every second (the heap flow at its
+#: default mesh, nz 40, with its sidewallFriction fvOption)
+SETTINGS = {
+    "inclinedPlane": dict(nz=16, nzAir=4, endTime=6, writeInterval=1),
+    "SSH": dict(endTime=6, writeInterval=1),
+}
+TUTORIALS = pytest.mark.parametrize("name", sorted(SETTINGS))
 
 
 def _velocity(case: Path, time: str) -> np.ndarray:
@@ -21,13 +28,15 @@ def _relative_difference(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.max(np.abs(a - b)) / np.max(np.abs(a)))
 
 
-def test_restart_from_latest_time(tutorial) -> None:
-    """Stopped at 3 s and restarted (startFrom latestTime) to 6 s: U within 1e-8 (measured 3e-10)."""
-    full = tutorial("inclinedPlane", **SETTINGS)
+@TUTORIALS
+def test_restart_from_latest_time(tutorial, name: str) -> None:
+    """Stopped at 3 s and restarted (startFrom latestTime) to 6 s: U within 1e-8 (measured
+    3e-10 on the inclined plane, 2.6e-11 on the heap flow)."""
+    full = tutorial(name, **SETTINGS[name])
     full = full.rename(full.parent / "uninterrupted")
     run(["granularInterFoam"], cwd=full)
 
-    parts = tutorial("inclinedPlane", **{**SETTINGS, "endTime": 3})
+    parts = tutorial(name, **{**SETTINGS[name], "endTime": 3})
     run(["granularInterFoam"], cwd=parts)
     set_entry(parts, "system/caseSettings", "endTime", "6")
     second = run(["granularInterFoam"], cwd=parts)
@@ -39,13 +48,16 @@ def test_restart_from_latest_time(tutorial) -> None:
     assert _relative_difference(_velocity(full, "6"), _velocity(parts, "6")) < 1e-8
 
 
-def test_parallel_equals_serial(tutorial) -> None:
-    """decomposePar, mpirun -np 2 -parallel, reconstructPar: U within 1e-5 of serial (measured 1.6e-6)."""
-    serial = tutorial("inclinedPlane", **SETTINGS)
+@TUTORIALS
+def test_parallel_equals_serial(tutorial, name: str) -> None:
+    """decomposePar (simple, 2 slabs across the depth), mpirun -np 2 -parallel,
+    reconstructPar: U within 1e-5 of serial (measured 1.6e-6 on the inclined plane, 3.5e-6 on
+    the heap flow)."""
+    serial = tutorial(name, **SETTINGS[name])
     serial = serial.rename(serial.parent / "serial")
     run(["granularInterFoam"], cwd=serial)
 
-    parallel = tutorial("inclinedPlane", **SETTINGS)
+    parallel = tutorial(name, **SETTINGS[name])
     run(["decomposePar"], cwd=parallel)
     run(["mpirun", "-np", "2", "granularInterFoam", "-parallel"], cwd=parallel)
     run(["reconstructPar", "-latestTime"], cwd=parallel)
