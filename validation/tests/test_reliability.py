@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -89,3 +90,33 @@ def test_hydrostatic_first_step(tutorial) -> None:
     assert abs(p_bed - expected) < 1e-2 * expected, (p_bed, expected)
     u = _velocity(case, "0.0001")
     assert np.max(np.linalg.norm(u, axis=1)) <= g * math.sin(theta) * 1e-4 * 1.01
+
+
+def test_blow_up_writes_nothing(tutorial) -> None:
+    """A run that blows up stops with a non-zero exit and writes nothing: the last good
+    time stays on disk, finite, and no later time appears.
+
+    The inclined plane runs to 0.1 s, then continues with a slope force of 1e160 m/s2.
+    With OpenFOAM's floating-point trap (the default) the first overflow stops the run
+    (sigFpe); without it (FOAM_SIGFPE=false) the NaN stops the linear solver's
+    bookkeeping, or the solver's own check of U and p, before the write.
+    """
+    import os
+
+    case = tutorial("inclinedPlane", nz=8, nzAir=2, endTime=0.1, writeInterval=0.1)
+    run(["granularInterFoam"], cwd=case)
+    good = _velocity(case, "0.1")
+    assert np.isfinite(good).all() and np.abs(good).max() > 0
+
+    set_entry(case, "system/caseSettings", "endTime", "0.2")
+    set_entry(case, "constant/g", "value", "(1e160 0 -9.81)")
+    for trap in ("true", "false"):
+        env = {**os.environ, "FOAM_SIGFPE": trap}
+        proc = subprocess.run(["granularInterFoam"], cwd=case, capture_output=True, text=True,
+                              env=env, timeout=300)
+        out = proc.stdout + proc.stderr
+        assert proc.returncode != 0, out[-1500:]
+        assert re.search(r"sigFpe|Floating point exception|Non-finite|nan", out), out[-1500:]
+        written = sorted(foamio.time_dirs(case), key=float)
+        assert written[-1] == "0.1", written
+        assert np.array_equal(_velocity(case, "0.1"), good)
