@@ -228,3 +228,33 @@ def plot_flowing_depth_law(hc_over_W_formula: npt.ArrayLike, hc_over_W: npt.Arra
         ax.set_title(title)
     return _save(fig, path)
 
+
+def plot_heap_3d(profiles: Mapping[str, Series], quasi2d: Series, hc: float, surface: Series,
+                 W: float, path: PathLike, title: str = "") -> Path:
+    """3D heap flow: u against depth for several columns with the quasi-2D solution
+    (left), and the surface velocity across the width (right)."""
+    fig, (ax, bx) = _figure(2, width=4.8, height=4.6)
+    ye, ue = (np.asarray(a, dtype=float) for a in quasi2d)
+    ax.plot(ue, ye, "k-", lw=1, label="quasi-2D semi-analytic")
+    for k, (name, (y, u)) in enumerate(profiles.items()):
+        ax.plot(np.asarray(u, dtype=float), np.asarray(y, dtype=float), "osd^"[k % 4],
+                ms=3, color=f"C{k}", label=name)
+    ax.axhline(hc, color="k", ls=":", label=f"$h_c$ quasi-2D = {hc * 1e3:.3g} mm")
+    ax.set_ylim(float(ye.max()), 0)
+    ax.set_xlabel("u [m/s]")
+    ax.set_ylabel("depth below the surface [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="x-small")
+    yy, uu = (np.asarray(a, dtype=float) for a in surface)
+    bx.plot(yy / W, uu, "o-", ms=3)
+    bx.axhline(float(np.interp(ye.min(), ye, ue)), color="k", ls="--", lw=1,
+               label="quasi-2D surface velocity")
+    bx.set_xlabel("position across the width y/W")
+    bx.set_ylabel("surface velocity [m/s]")
+    bx.set_xlim(0, 1)
+    bx.set_ylim(bottom=0)
+    bx.grid(alpha=0.3)
+    bx.legend(fontsize="x-small")
+    if title:
+        fig.suptitle(title, fontsize="medium")
+    return _save(fig, path)

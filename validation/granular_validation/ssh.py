@@ -190,6 +190,122 @@ def write_outputs(case: Path, result: HeapResult, table: pd.DataFrame) -> Path:
     return png
 
 
+@dataclass(frozen=True)
+class Heap3DResult:
+    """A 3D cross-section run (coulombWallFriction walls) against the quasi-2D solution."""
+
+    time: float
+    ny: int
+    nz: int
+    hc_formula: float
+    hc_centre: float
+    hc_mean: float
+    u_surface_centre: float
+    u_surface_wall: float
+    u_surface_quasi2d: float
+    centre_l2: float
+    mean_l2: float
+    steady: bool
+
+
+def width_averaged_velocity(case: Path, time: str, nx: int, ny: int, nz: int) -> np.ndarray:
+    """u(z) of the granular block averaged across the width and along the slope.
+
+    Reads the internal U of the blockMesh of the SSH3D tutorial, whose grain block comes
+    first with x fastest, then y, then z; returns nz values, bottom first.
+    """
+    U = foamio.read_internal_field(case / time / "U")
+    n = nx * ny * nz
+    if U.ndim != 2 or U.shape[0] < n:
+        raise foamio.FoamOutputError(f"{case / time / 'U'}: {U.shape[0]} cells, expected at "
+                                     f"least nx ny nz = {n}")
+    return U[:n, 0].reshape(nz, ny, nx).mean(axis=(1, 2))
+
+
+def evaluate_3d(case: str | Path, time: str | None = None) -> tuple[Heap3DResult, dict[str, pd.DataFrame]]:
+    """The 3D cross-section: hc at the centre and of the width average, surface velocities."""
+    case = Path(case)
+    settings = read_case_settings(case)
+    prm = HeapParameters.from_settings(settings)
+    nx, ny, nz = (int(settings[k]) for k in ("nx", "ny", "nz"))
+    sets = foamio.read_all_sets(case, "profile", time=time)
+    t_used = time if time is not None else foamio.latest_time(case / "postProcessing" / "profile")
+
+    def column(name: str) -> tuple[np.ndarray, np.ndarray]:
+        frame = sets[name]
+        z = frame["z"].to_numpy()
+        grains = z < prm.H
+        return prm.H - z[grains], frame["U_0"].to_numpy()[grains]
+
+    y_c, u_c = column("depth")
+    y_w, u_w = column("wallDepth")
+    width = sets["width"]
+    z_mean = prm.H * (np.arange(nz) + 0.5) / nz
+    y_m, u_m = prm.H - z_mean, width_averaged_velocity(case, str(t_used), nx, ny, nz)
+    u_c_ex, u_m_ex = prm.velocity(y_c), prm.velocity(y_m)
+
+    history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    t_hist, ke = history["Time"].to_numpy(), history["kineticEnergy"].to_numpy()
+    result = Heap3DResult(
+        time=float(t_used), ny=ny, nz=nz, hc_formula=prm.hc,
+        hc_centre=flowing_depth(y_c, u_c), hc_mean=flowing_depth(y_m, u_m),
+        u_surface_centre=float(u_c[np.argmin(y_c)]), u_surface_wall=float(u_w[np.argmin(y_w)]),
+        u_surface_quasi2d=float(prm.velocity(np.array([y_c.min()]))[0]),
+        centre_l2=compare.relative_l2(u_c, u_c_ex), mean_l2=compare.relative_l2(u_m, u_m_ex),
+        steady=steady.is_steady(t_hist, ke, 0.1 * float(t_hist[-1]), 1e-3),
+    )
+    tables = {
+        "centre": pd.DataFrame({"y": y_c, "u": u_c, "u_quasi2d": u_c_ex}),
+        "wall": pd.DataFrame({"y": y_w, "u": u_w}),
+        "mean": pd.DataFrame({"y": y_m, "u": u_m, "u_quasi2d": u_m_ex}),
+        "width": pd.DataFrame({"y_across": width["y"].to_numpy(),
+                               "u_surface": width["U_0"].to_numpy()}),
+    }
+    return result, tables
+
+
+def write_outputs_3d(case: Path, result: Heap3DResult, tables: dict[str, pd.DataFrame]) -> Path:
+    """Plot (depth profiles, surface velocity across the width), csv and report."""
+    from . import plots, report
+
+    prm = HeapParameters.from_settings(read_case_settings(case))
+    out = case / "validation"
+    out.mkdir(exist_ok=True)
+    y_fine = np.linspace(0.0, prm.H, 400)
+    png = plots.plot_heap_3d(
+        {"centre": (tables["centre"]["y"], tables["centre"]["u"]),
+         "next to a wall": (tables["wall"]["y"], tables["wall"]["u"]),
+         "width average": (tables["mean"]["y"], tables["mean"]["u"])},
+        (y_fine, prm.velocity(y_fine)), result.hc_formula,
+        (tables["width"]["y_across"], tables["width"]["u_surface"]), prm.W,
+        out / "profile3d.png",
+        title=(f"Confined heap flow in 3D, θ = {math.degrees(prm.theta):g}°, W = "
+               f"{prm.W * 1e3:g} mm, μw = {prm.muW:.3g}, {result.ny} × {result.nz} cells, "
+               f"t = {result.time:g} s"))
+    errors = pd.DataFrame([{
+        "time [s]": result.time, "ny": result.ny, "nz": result.nz,
+        "hc quasi-2D formula [m]": result.hc_formula, "hc centre [m]": result.hc_centre,
+        "hc width average [m]": result.hc_mean,
+        "hc centre / formula - 1": result.hc_centre / result.hc_formula - 1,
+        "hc width average / formula - 1": result.hc_mean / result.hc_formula - 1,
+        "u surface centre [m/s]": result.u_surface_centre,
+        "u surface wall cell [m/s]": result.u_surface_wall,
+        "u surface quasi-2D [m/s]": result.u_surface_quasi2d,
+        "L2 centre vs quasi-2D": result.centre_l2, "L2 width average vs quasi-2D": result.mean_l2,
+        "steady (KE, 1e-3)": result.steady,
+    }])
+    errors.to_csv(out / "errors3d.csv", index=False)
+    report.write_markdown_report(
+        out / "report.md", "Confined heap flow (SSH), 3D cross-section with Coulomb walls",
+        tables=[("Against the quasi-2D solution", errors)],
+        figures=[("Depth profiles and surface velocity across the width", png.name)],
+        notes=["The quasi-2D model averages the wall friction over the width; in 3D the wall "
+               "cells stick where the stress needed is below muW p, and the centre feels the "
+               "walls only through the grains: the centre flows deeper and faster than the "
+               "width average.", NO_CREEP_NOTE])
+    return png
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("case", type=Path)
@@ -199,7 +315,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--hc-tolerance", type=float, default=None,
                         help="largest relative error of hc")
     parser.add_argument("--no-plot", action="store_true")
+    parser.add_argument("--3d", dest="three_d", action="store_true",
+                        help="a 3D cross-section (SSH3D): compare with the quasi-2D solution")
     args = parser.parse_args(argv)
+    if args.three_d:
+        result3, tables = evaluate_3d(args.case, args.time)
+        if not args.no_plot:
+            print(f"plot: {write_outputs_3d(args.case, result3, tables)}")
+        print(f"t {result3.time:g} s: hc {result3.hc_centre * 1e3:.3f} mm at the centre, "
+              f"{result3.hc_mean * 1e3:.3f} mm width-averaged, quasi-2D formula "
+              f"{result3.hc_formula * 1e3:.3f} mm; surface velocity {result3.u_surface_centre:.4f} "
+              f"m/s at the centre, {result3.u_surface_wall:.4f} at the wall cell, quasi-2D "
+              f"{result3.u_surface_quasi2d:.4f}; {'steady' if result3.steady else 'NOT steady'}")
+        return 0
     result, table = evaluate(args.case, args.time)
     if not args.no_plot:
         print(f"plot: {write_outputs(args.case, result, table)}")
