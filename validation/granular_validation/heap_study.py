@@ -26,24 +26,20 @@ TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "granularInterFoa
 
 #: Channel widths in grain diameters and heap angles [deg] of the study
 WIDTHS_D = (50.0, 100.0, 200.0)
-THETAS = (23.0, 25.0, 27.0)
+THETAS = (23.0, 25.0, 27.0, 29.0)
 
 #: Simulated time of every run [s]: the toe of the flowing layer settles slowly
 END_TIME = 150.0
 
 
 def variant(theta_deg: float, W: float, settings: dict[str, float | str]) -> Variant:
-    """Settings of one run: H = 1.6 hc, nz = 64 (so ≈ 40 cells in the flowing layer).
-
-    maxDeltaT 5 ms: with 10 ms, 3 of 12 runs (25° at W = 100 d, 29° at 50 d and 200 d)
-    blew up after reaching the steady state (the grain-pressure mode of the README).
-    """
+    """Settings of one run: H = 1.6 hc, nz = 64 (so ≈ 40 cells in the flowing layer)."""
     hc = analytic.ssh_flowing_depth(W, math.radians(theta_deg),
                                     friction_law(settings).mu_static, float(settings["muW"]))
     d = float(settings["d"])
     return Variant(f"theta{theta_deg:g}_W{W / d:g}d",
                    {"theta": f"{theta_deg:g}", "W": f"{W:.8g}", "H": f"{1.6 * hc:.8g}",
-                    "nz": "64", "nzAir": "8", "maxDeltaT": "0.005", "endTime": f"{END_TIME:g}",
+                    "nz": "64", "nzAir": "8", "endTime": f"{END_TIME:g}",
                     "writeInterval": f"{END_TIME:g}"})
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import run, set_entry
+from conftest import run
 from granular_validation import foamio, inclined_plane
 
 COARSE = dict(nz=16, nzAir=4, endTime=6, writeInterval=6)
@@ -36,18 +36,38 @@ def test_bagnold_profile_coarse(tutorial, settings: dict) -> None:
 
 
 def test_bagnold_profile_with_cells_along_the_slope(tutorial) -> None:
-    """Four cells along the slope (SIMPLEC corrector), nz = 32: the steady profile.
+    """Four cells along the slope, nz = 32, at the Courant-limited step: the steady profile
+    within 2e-3 (L2).
 
-    Measured 1.0e-3 with maxDeltaT 2e-3 s; with the PISO corrector (consistent no)
-    this case goes unstable (error 110 %, u(h) 0.85 m/s), and so does it with
-    SIMPLEC at the Courant-limited step of the 1D layer (0.012 s: error 21 %).
+    Measured 1.05e-4 in 1741 steps with the SIMPLEC corrector (the tutorial's default).
+    With the PISO corrector this case goes unstable (error 110 %, u(h) 0.85 m/s), and so
+    did it with the earlier SIMPLEC, whose 1/(A - H1) was clipped at 10/A (21 % at the
+    Courant-limited step, 1.0e-3 only with steps of 2e-3 s).
     """
-    case = tutorial("inclinedPlane", nz=32, nzAir=8, endTime=6, writeInterval=6, nx=4,
-                    maxDeltaT=2e-3)
-    set_entry(case, "system/fvSolution", "PIMPLE.consistent", "yes")
+    case = tutorial("inclinedPlane", nz=32, nzAir=8, endTime=6, writeInterval=6, nx=4)
     run(["granularInterFoam"], cwd=case)
     result, _ = inclined_plane.evaluate(case)
-    assert result.u_l2 < 1e-2, result
+    assert result.u_l2 < 2e-3, result
+
+
+def test_static_layer_with_cells_along_the_slope(tutorial) -> None:
+    """Below atan(mus) (20°), three cells along the slope of aspect ratio 10: the layer
+    holds, creeping at the cap's Newtonian rate (phi rhoS - rhoAir) g sin(theta) h^2 /
+    (2 etaMax) within 1 % (measured 2.4644e-7 m/s for 2.4644e-7, 49 steps to 1 s). With
+    the earlier SIMPLEC clip it crept at 4 cm/s after 1 s.
+    """
+    import math
+
+    from granular_validation.caseinfo import read_case_settings
+
+    case = tutorial("inclinedPlane", nz=16, nzAir=4, nx=3, L=0.01875, theta=20, etaMax=1e6,
+                    endTime=1, writeInterval=1)
+    run(["granularInterFoam"], cwd=case)
+    history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    s = read_case_settings(case)
+    creep = ((float(s["phi"]) * float(s["rhoS"]) - float(s["rhoAir"])) * float(s["g0"])
+             * math.sin(math.radians(20)) * float(s["h"]) ** 2 / (2 * 1e6))
+    assert abs(history["maxMagU"].to_numpy()[-1] - creep) < 1e-2 * creep
 
 
 def test_steady_profile_independent_of_etaMax(tutorial) -> None:

@@ -51,7 +51,13 @@ Description
       correction uses 1/(A - H1), the inertia left once the viscous coupling
       of neighbouring velocities is taken out. The plain PISO corrector goes
       unstable in 2D/3D once nu dt/dx^2 >> 1 (as stock interFoam does with a
-      Newtonian phase of that viscosity).
+      Newtonian phase of that viscosity). 1/(A - H1) is bounded below by the
+      inertia rho/dt, not by 0.1 A as in pimpleFoam: where the viscosity is
+      capped A ~ 1e10 rho/dt and that clip left the granular column's
+      pressure tied to the reference through rAU ~ 1e-12 (a settled heap flow
+      jumped by 1e5 Pa). The flux uses 1/(A - H1); the cell velocity 1/A,
+      since with 1/(A - H1) a pressure imbalance at the free surface relaxed
+      only at rAU/rAtU ~ 1e-10 per corrector.
     - Hydrostatic initialisation: a uniform initial p_rgh is replaced by the
       one balancing the weight of the initial phase distribution, so the
       first step's grain pressure is right (with pGrain = pMin in the first

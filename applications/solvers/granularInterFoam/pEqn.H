@@ -8,11 +8,16 @@
     // and the corrector no longer neglects the (large) viscous coupling of
     // neighbouring velocities, which makes the plain PISO corrector unstable
     // once nu dt/dx^2 >> 1.
+    // The floor is the inertia rho/dt, not a fraction of A: where the
+    // viscosity is capped (static zone, free-surface face) A ~ 1e10 rho/dt,
+    // and a floor 0.1 A left rAtU ~ 1e-12, so that the column's pressure was
+    // tied to the reference through coefficients 1e10 weaker than the air's
+    // and jumped by ~1e5 Pa (issue 6).
     const volScalarField rAtU
     (
         "rAtU",
         pimple.consistent()
-      ? tmp<volScalarField>(1.0/max(1.0/rAU - UEqn.H1(), 0.1/rAU))
+      ? tmp<volScalarField>(1.0/max(1.0/rAU - UEqn.H1(), rho/runTime.deltaT()))
       : tmp<volScalarField>(rAU)
     );
     const surfaceScalarField rAtUf("rAtUf", fvc::interpolate(rAtU));
@@ -66,11 +71,12 @@
 
             p_rgh.relax();
 
-            U = HbyA + rAtU*fvc::reconstruct((phig - p_rghEqn.flux())/rAtUf);
-            if (pimple.consistent())
-            {
-                U += (rAU - rAtU)*fvc::reconstruct(forcesOldf);
-            }
+            // The cell velocity takes the momentum equation's own 1/A: with
+            // rAtU (the SIMPLEC update) a pressure imbalance left where the
+            // viscosity is capped (the free-surface faces) relaxed only at
+            // rAU/rAtU ~ 1e-10 per corrector and froze there, u(0) 1.6 % low
+            // and not steady at nz = 64. The flux keeps rAtU.
+            U = HbyA + rAU*fvc::reconstruct((phig - p_rghEqn.flux())/rAtUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }
