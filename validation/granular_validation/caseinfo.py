@@ -74,9 +74,14 @@ SSH_RANGES: dict[str, tuple[float, float, bool]] = {
     "muW": (0.0, float("inf"), False),
 }
 
+#: The 3D cross-section of the heap flow: the SSH keys plus ny cells across the width
+SSH3D_RANGES: dict[str, tuple[float, float, bool]] = {
+    **SSH_RANGES, "ny": (0.0, float("inf"), True),
+}
+
 #: Ranges by case kind, for ``python -m granular_validation.caseinfo CASE [KIND]``
 RANGES: dict[str, dict[str, tuple[float, float, bool]]] = {
-    "inclinedPlane": INCLINED_PLANE_RANGES, "SSH": SSH_RANGES,
+    "inclinedPlane": INCLINED_PLANE_RANGES, "SSH": SSH_RANGES, "SSH3D": SSH3D_RANGES,
 }
 
 

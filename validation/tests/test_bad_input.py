@@ -127,7 +127,8 @@ def test_solver_stops_before_first_step(tutorial, what: str, tutorial_name: str,
      ("inclinedPlane", "nz", "0"), ("inclinedPlane", "nz", "12.5"),
      ("inclinedPlane", "h", "-0.01"), ("inclinedPlane", "endTime", "0"),
      ("SSH", "W", "0"), ("SSH", "W", "-0.05"), ("SSH", "muW", "0"), ("SSH", "muW", "-0.2"),
-     ("SSH", "H", "0"), ("SSH", "theta", "90"), ("SSH", "nzAir", "0")],
+     ("SSH", "H", "0"), ("SSH", "theta", "90"), ("SSH", "nzAir", "0"),
+     ("SSH3D", "ny", "0"), ("SSH3D", "muW", "-0.1")],
 )
 def test_bad_case_settings(tmp_path: Path, tutorial_name: str, entry: str, value: str) -> None:
     """A tutorial's Allrun stops before meshing, naming caseSettings and the keyword."""

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from conftest import run
-from granular_validation import analytic, ssh
+from granular_validation import analytic, foamio, ssh
 
 
 def test_quasi2d_heap(tutorial) -> None:
@@ -52,3 +52,25 @@ def test_flowing_depth_estimator_rejects_unresolved_profiles() -> None:
         ssh.flowing_depth(y, np.array([1.0, np.nan, 0.2, 0.0, 0.0]))
     with pytest.raises(ValueError, match="no flowing layer"):
         ssh.flowing_depth(y, np.zeros(5))
+
+
+def test_3d_cross_section_between_coulomb_walls(tutorial) -> None:
+    """The 3D heap (SSH3D, ny = 10, 15 s): mirror-symmetric across the width, no
+    cross-flow in the grains, a flat surface, and a static zone below a flowing layer.
+
+    Measured (ny 10, 30 s): hc 11.38 mm at the centre, 10.95 mm width-averaged (twice the
+    quasi-2D formula's 5.53 mm, see the tutorial's README); cross-flows below 1e-10 m/s;
+    the flow is steady from about 10 s.
+    """
+    case = tutorial("SSH3D", ny=10, endTime=15, writeInterval=15)
+    run(["granularInterFoam"], cwd=case)
+    result, tables = ssh.evaluate_3d(case)
+    u = tables["width"]["u_surface"].to_numpy()
+    assert np.max(np.abs(u - u[::-1])) < 1e-6 * u.max(), u
+    assert result.hc_formula < result.hc_mean < result.hc_centre < 0.02, result
+    assert abs(result.hc_centre / 0.01138 - 1) < 0.05, result
+    U = foamio.read_internal_field(case / "15" / "U")
+    alpha = foamio.read_internal_field(case / "15" / "alpha.grains")
+    grains = alpha > 0.5
+    assert np.abs(U[grains, 1:]).max() < 1e-6, np.abs(U[grains, 1:]).max()
+    assert grains.sum() == 10 * 40   # the surface stays on the face between the blocks
