@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 from pathlib import Path
 
@@ -51,6 +52,24 @@ def read_case_settings(case: str | os.PathLike[str]) -> dict[str, float | str]:
 
 class CaseSettingsError(ValueError):
     """A caseSettings entry is missing or out of its allowed range."""
+
+
+def set_case_setting(case: str | os.PathLike[str], key: str, value: object) -> None:
+    """Set the top-level entry ``key`` of ``<case>/system/caseSettings`` to ``value``.
+
+    The line is edited in place and every other line is left as written, so entries
+    derived with ``#eval`` (``h0 #eval{ $a*$w0 };``) still follow the new value.
+    ``foamDictionary -set`` would rewrite the whole file with every ``#eval`` already
+    evaluated, freezing the derived entries at their old values.  The comment after the
+    entry is kept.  Raises CaseSettingsError when there is no such entry.
+    """
+    path = Path(case) / "system" / "caseSettings"
+    text = path.read_text()
+    pattern = re.compile(rf"^({re.escape(key)})([ \t]+)([^;\n]*|#eval\{{[^}}]*\}}[ \t]*);", re.MULTILINE)
+    new, count = pattern.subn(lambda m: f"{m.group(1)}{m.group(2)}{value};", text, count=1)
+    if count == 0:
+        raise CaseSettingsError(f"{path}: keyword '{key}' is missing")
+    path.write_text(new)
 
 
 #: Allowed ranges of the inclined-plane caseSettings: (low, high, integer), open interval

@@ -13,6 +13,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .caseinfo import set_case_setting
 from .foamio import FoamOutputError
 
 #: What a copy of a case leaves out: the outputs of runs made in the source folder
@@ -36,8 +37,7 @@ def prepare(tutorial: Path, case: Path, settings: dict[str, str]) -> Path:
     if (case / "0.orig").is_dir():
         shutil.copytree(case / "0.orig", case / "0")
     for key, value in settings.items():
-        subprocess.run(["foamDictionary", "-entry", key, "-set", str(value),
-                        "system/caseSettings"], cwd=case, check=True, capture_output=True)
+        set_case_setting(case, key, value)
     for app in ("blockMesh", "setFields"):
         if app == "setFields" and not (case / "system" / "setFieldsDict").is_file():
             continue

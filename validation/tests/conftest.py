@@ -45,7 +45,16 @@ def copy_case(source: Path, destination: Path) -> Path:
 
 
 def set_entry(case: Path, file: str, entry: str, value: str) -> None:
-    """Set ``entry`` (dotted for sub-dictionaries) of a case file with foamDictionary."""
+    """Set ``entry`` (dotted for sub-dictionaries) of a case file with foamDictionary.
+
+    caseSettings entries are edited in place instead (caseinfo.set_case_setting), so
+    that the entries derived from them with #eval follow.
+    """
+    if file == "system/caseSettings":
+        from granular_validation.caseinfo import set_case_setting
+
+        set_case_setting(case, entry, value)
+        return
     run(["foamDictionary", "-entry", entry, "-set", value, file], cwd=case)
 
 
