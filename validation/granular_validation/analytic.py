@@ -564,6 +564,16 @@ def bagnold_mean_velocity(
 # --------------------------------------------------------------------------------------
 
 
+def cap_creep_surface_velocity(theta: float, h: float, rho_s: float, phi: float, g: float,
+                               eta_max: float, rho_ambient: float = 0.0) -> float:
+    """Surface velocity of a layer below atan(mus) held only by the viscosity cap: a
+    Newtonian film of viscosity ``eta_max``, ``u(h) = (phi rho_s - rho_ambient) g sin(theta)
+    h^2 / (2 eta_max)``."""
+    if eta_max <= 0:
+        raise ValueError("eta_max must be > 0")
+    return buoyant_density(rho_s, phi, rho_ambient) * g * math.sin(theta) * h * h / (2 * eta_max)
+
+
 def hstop(theta: npt.ArrayLike, theta1: float, theta2: float, L: float) -> FloatOrArray:
     """Deposit thickness ``hstop = L (tan theta2 - tan theta) / (tan theta - tan theta1)``
     for ``theta1 < theta < theta2`` (Pouliquen 1999, as written in design.md §1.3)."""

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import run
-from granular_validation import foamio, inclined_plane
+from granular_validation import analytic, foamio, inclined_plane
 
 COARSE = dict(nz=16, nzAir=4, endTime=6, writeInterval=6)
 
@@ -65,8 +65,9 @@ def test_static_layer_with_cells_along_the_slope(tutorial) -> None:
     run(["granularInterFoam"], cwd=case)
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
     s = read_case_settings(case)
-    creep = ((float(s["phi"]) * float(s["rhoS"]) - float(s["rhoAir"])) * float(s["g0"])
-             * math.sin(math.radians(20)) * float(s["h"]) ** 2 / (2 * 1e6))
+    creep = analytic.cap_creep_surface_velocity(
+        math.radians(20), float(s["h"]), float(s["rhoS"]), float(s["phi"]), float(s["g0"]),
+        1e6, float(s["rhoAir"]))
     assert abs(history["maxMagU"].to_numpy()[-1] - creep) < 1e-2 * creep
 
 
@@ -110,8 +111,9 @@ def test_arrested_below_mus(tutorial) -> None:
     run(["granularInterFoam"], cwd=case)
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
     s = read_case_settings(case)
-    creep = ((float(s["phi"]) * float(s["rhoS"]) - float(s["rhoAir"])) * float(s["g0"])
-             * math.sin(math.radians(20)) * float(s["h"]) ** 2 / (2 * 1e6))
+    creep = analytic.cap_creep_surface_velocity(
+        math.radians(20), float(s["h"]), float(s["rhoS"]), float(s["phi"]), float(s["g0"]),
+        1e6, float(s["rhoAir"]))
     late = history["maxMagU"].to_numpy()[history["Time"].to_numpy() > 1.0]
     assert np.all(late < 1e-6)
     assert abs(late[-1] - creep) < 1e-2 * creep, (late[-1], creep)

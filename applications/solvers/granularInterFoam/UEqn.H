@@ -6,15 +6,27 @@ mu = mixture.mu();
 surfaceScalarField muf
 (
     "muf",
-    viscosityInterpolation == "face"
-  ? (
-        fvc::interpolate(min(max(alpha1, scalar(0)), scalar(1)))
-       *(rheology.etaFace() - rho2*fvc::interpolate(mixture.nuModel2().nu()))
-      + rho2*fvc::interpolate(mixture.nuModel2().nu())
-    )
-  : viscosityInterpolation == "harmonic"
-  ? 1.0/fvc::interpolate(1.0/mu)
-  : fvc::interpolate(mu)
+    [&]() -> tmp<surfaceScalarField>
+    {
+        if (viscosityInterpolation == "face")
+        {
+            // The granular law on the faces, blended with the ambient
+            // fluid's viscosity by the face phase fraction
+            const surfaceScalarField muAmbientf
+            (
+                rho2*fvc::interpolate(mixture.nuModel2().nu())
+            );
+            return
+                fvc::interpolate(min(max(alpha1, scalar(0)), scalar(1)))
+               *(rheology.etaFace() - muAmbientf)
+              + muAmbientf;
+        }
+        if (viscosityInterpolation == "harmonic")
+        {
+            return 1.0/fvc::interpolate(1.0/mu);
+        }
+        return fvc::interpolate(mu);
+    }()
 );
 
 // Coulomb walls convert their stress muW pGrain into a slip velocity with the

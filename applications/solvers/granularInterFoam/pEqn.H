@@ -24,13 +24,6 @@
 
     volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p_rgh));
 
-    // All face forces (forcesf of UEqn.H) with the pressure of the previous
-    // corrector: the part that SIMPLEC keeps with rAU
-    const surfaceScalarField forcesOldf
-    (
-        forcesf - fvc::snGrad(p_rgh)*mesh.magSf()
-    );
-
     const surfaceScalarField phig("phig", rAtUf*forcesf);
 
     surfaceScalarField phiHbyA
@@ -43,7 +36,10 @@
 
     if (pimple.consistent())
     {
-        phiHbyA += (rAUf - rAtUf)*forcesOldf;
+        // All face forces (forcesf of UEqn.H) with the pressure of the
+        // previous corrector: the part of the flux that SIMPLEC keeps with rAU
+        phiHbyA +=
+            (rAUf - rAtUf)*(forcesf - fvc::snGrad(p_rgh)*mesh.magSf());
     }
 
     if (p_rgh.needReference())
