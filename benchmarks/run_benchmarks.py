@@ -1,12 +1,18 @@
 """granularInterFoam benchmarks: cost per step against stock interFoam, MPI speed-up, memory.
 
-Usage: ``benchmarks/run [--repeats N] [--steps N]`` (from anywhere). Writes
+Usage: ``benchmarks/run [--repeats N] [--steps N] [--no-chute]`` (from anywhere). Writes
 ``benchmarks/RESULTS.md`` and ``benchmarks/results/*.csv``. These are measurements, not
 tests: nothing here passes or fails.
 
 Method: every variant runs the same case with a fixed time step for the same number of
 steps and the same linear-solver settings; the variants are interleaved and repeated, and
 the median wall time per step is reported, with the peak resident memory (GNU time).
+
+The 3D case is the holyoakeChute38 tutorial on its default mesh (25 600 cells) and on a
+finer one (204 800 cells, twice as fine in every direction), on 1 and 2 ranks: cost per
+step at a fixed step (speed-up, memory per million cells), and the wall time per simulated
+second of an adaptive-step run (maxCo 0.5) over its first CHUTE_WINDOW seconds, on 2
+ranks.
 """
 
 from __future__ import annotations
@@ -102,6 +108,157 @@ def variants(collapse_cells: tuple[int, int]) -> list[Variant]:
     ]
 
 
+#: The chute meshes: (nx, ny, nzIn, nzAir)
+CHUTE_MESHES = {"default": (100, 16, 10, 6), "fine": (200, 32, 20, 12)}
+
+#: Simulated seconds of the adaptive-step chute runs
+CHUTE_WINDOW = 0.1
+
+
+def chute_variants() -> list[Variant]:
+    out = []
+    for mesh, (nx, ny, nz_in, nz_air) in CHUTE_MESHES.items():
+        settings = {"nx": str(nx), "ny": str(ny), "nzIn": str(nz_in), "nzAir": str(nz_air)}
+        for ranks in (1, 2):
+            out.append(Variant(f"chute-{mesh}-{ranks}rank{'s' if ranks > 1 else ''}",
+                               "holyoakeChute38", "granularInterFoam", settings, ranks=ranks))
+    return out
+
+
+def _cells(case: Path) -> int:
+    owner = (case / "constant" / "polyMesh" / "owner").read_text()
+    m = re.search(r"nCells:\s*(\d+)", owner)
+    return int(m.group(1)) if m else -1
+
+
+def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Cost per step at a fixed step (1 and 2 ranks, both meshes), and the wall time per
+    simulated second of adaptive 2-rank runs."""
+    vs = chute_variants()
+    # Fixed steps from the initial state: at 1 ms the default mesh blew up in 9 steps
+    # (Courant number 0.16 to 10); the adaptive run starts at 0.1 ms and grows the step
+    dt = {"default": 2.5e-4, "fine": 1.25e-4}
+    times: dict[str, list[float]] = {v.name: [] for v in vs}
+    memory: dict[str, float] = {}
+    cells: dict[str, int] = {}
+    for repeat in range(repeats):
+        for v in vs:
+            mesh = v.name.split("-")[1]
+            case = _prepare(v, steps, dt[mesh], f"r{repeat}")
+            cells[v.name] = _cells(case)
+            seconds, rss = _run(v, case)
+            times[v.name].append(seconds / steps)
+            if rss == rss:
+                memory[v.name] = max(memory.get(v.name, 0.0), rss)
+            shutil.rmtree(case)
+    rows = []
+    for v in vs:
+        per_step = statistics.median(times[v.name])
+        serial = statistics.median(times[v.name.replace("2ranks", "1rank")])
+        rows.append({
+            "variant": v.name, "ranks": v.ranks, "cells": cells[v.name],
+            "fixed dt [s]": dt[v.name.split("-")[1]], "median s/step": per_step,
+            "min s/step": min(times[v.name]), "max s/step": max(times[v.name]),
+            "speed-up vs 1 rank": serial / per_step if v.ranks > 1 else float("nan"),
+            "efficiency": serial / per_step / v.ranks if v.ranks > 1 else float("nan"),
+            "peak RSS [MiB]": memory.get(v.name, float("nan")),
+            "RSS per million cells [MiB]": memory[v.name] / cells[v.name] * 1e6
+            if v.name in memory else float("nan"),
+        })
+    cost = pd.DataFrame(rows)
+
+    rows = []
+    for v in vs:
+        if v.ranks != 2:
+            continue
+        case = WORK / f"{v.name}-adaptive"
+        if case.exists():
+            shutil.rmtree(case)
+        prepare(TUTORIALS / v.tutorial, case, {**v.settings, "endTime": f"{CHUTE_WINDOW:g}",
+                                               "writeInterval": f"{CHUTE_WINDOW:g}"})
+        _foam_set(case, "system/controlDict", "functions", "{}")
+        subprocess.run(["decomposePar", "-force"], cwd=case, check=True, capture_output=True)
+        proc = subprocess.run(["mpirun", "-np", "2", v.solver, "-parallel"], cwd=case,
+                              capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError(f"{v.name} failed in {case}:\n{proc.stdout[-1500:]}")
+        clocks = re.findall(r"ExecutionTime = ([\d.e+-]+) s", proc.stdout)
+        n_steps = len(re.findall(r"^Time = ", proc.stdout, re.MULTILINE))
+        wall = float(clocks[-1]) - float(clocks[0])
+        rows.append({"mesh": v.name.split("-")[1], "cells": _cells(case), "ranks": 2,
+                     "simulated [s]": CHUTE_WINDOW, "steps": n_steps,
+                     "mean dt [s]": CHUTE_WINDOW / n_steps,
+                     "wall [s]": wall, "wall per simulated second [s]": wall / CHUTE_WINDOW})
+        shutil.rmtree(case)
+    return cost, pd.DataFrame(rows)
+
+
+#: Time to solution: the inclined plane at nz = 64 from rest to the Bagnold profile
+TTS_NZ = 64
+TTS_TOLERANCE = 1e-3
+
+#: (name, caseSettings entries, (file, entry, value) edits of the other dictionaries)
+TTS_VARIANTS: list[tuple[str, dict[str, str], list[tuple[str, str, str]]]] = [
+    ("default (maxCo 0.5, PCG)", {}, []),
+    ("maxCo 1", {"maxCo": "1"}, []),
+    ("maxCo 2", {"maxCo": "2"}, []),
+    ("maxCo 5", {"maxCo": "5"}, []),
+    ("2 outer correctors", {}, [("system/fvSolution", "PIMPLE.nOuterCorrectors", "2")]),
+    ("no momentum predictor", {}, [("system/fvSolution", "PIMPLE.momentumPredictor", "no")]),
+    ("GAMG pressure", {}, [("system/fvSolution", "solvers.p_rgh.solver", "GAMG"),
+                           ("system/fvSolution", "solvers.p_rgh.smoother", "DIC"),
+                           ("system/fvSolution", "solvers.p_rgh.preconditioner", "none")]),
+]
+
+
+def time_to_solution(repeats: int) -> pd.DataFrame:
+    """Simulated and wall time for the inclined plane (nz = TTS_NZ, from rest) to come
+    within TTS_TOLERANCE (relative L2 of u) of the Bagnold profile and stay there."""
+    from granular_validation import foamio, inclined_plane
+
+    rows = []
+    walls: dict[str, list[float]] = {name: [] for name, _, _ in TTS_VARIANTS}
+    reached: dict[str, tuple[float, int, float]] = {}
+    for repeat in range(repeats):
+        for name, settings, edits in TTS_VARIANTS:
+            case = WORK / f"tts-{len(walls[name])}-{re.sub(r'[^A-Za-z0-9]+', '_', name)}"
+            if case.exists():
+                shutil.rmtree(case)
+            prepare(TUTORIALS / "inclinedPlane", case,
+                    {"nz": str(TTS_NZ), "nzAir": str(TTS_NZ // 4), "endTime": "8",
+                     "writeInterval": "0.1", **settings})
+            for file, entry, value in edits:
+                _foam_set(case, file, entry, value)
+            proc = subprocess.run(["granularInterFoam"], cwd=case, capture_output=True, text=True)
+            if proc.returncode != 0:
+                rows.append({"variant": name, "simulated [s]": float("nan"), "steps": -1,
+                             "wall [s]": float("nan"), "final L2(u)": float("nan"),
+                             "note": "failed"})
+                shutil.rmtree(case)
+                break
+            # (simulated time, step number, wall clock) of every step
+            steps = [(float(t), i + 1, float(w)) for i, (t, w) in enumerate(re.findall(
+                r"^Time = ([\d.e+-]+)$.*?ExecutionTime = ([\d.e+-]+) s", proc.stdout,
+                re.MULTILINE | re.DOTALL))]
+            times = foamio.time_dirs(case / "postProcessing" / "profile")
+            errors = [(float(t), inclined_plane.evaluate(case, t)[0].u_l2) for t in times]
+            above = [t for t, e in errors if e >= TTS_TOLERANCE]
+            first = next((t for t, e in errors if e < TTS_TOLERANCE and t > max(above, default=-1)),
+                         float("nan"))
+            at = next((step for step in steps if step[0] >= first - 1e-9), (float("nan"), -1, float("nan")))
+            walls[name].append(at[2])
+            reached[name] = (first, at[1], errors[-1][1])
+            shutil.rmtree(case)
+    for name, _, _ in TTS_VARIANTS:
+        if name not in reached:
+            continue
+        first, n_steps, final = reached[name]
+        rows.append({"variant": name, "simulated [s]": first, "steps": n_steps,
+                     "wall [s]": statistics.median(walls[name]), "final L2(u)": final,
+                     "note": ""})
+    return pd.DataFrame(rows)
+
+
 def machine() -> str:
     cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
                 if line.startswith("model name")), platform.processor())
@@ -118,6 +275,9 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--cells", type=int, nargs=2, default=(200, 100),
                         help="column-collapse mesh nx nz")
     parser.add_argument("--dt", type=float, default=1e-4)
+    parser.add_argument("--chute-steps", type=int, default=20)
+    parser.add_argument("--no-chute", action="store_true", help="no 3D chute benchmark")
+    parser.add_argument("--no-tts", action="store_true", help="no time-to-solution study")
     args = parser.parse_args(argv)
 
     WORK.mkdir(parents=True, exist_ok=True)
@@ -150,16 +310,40 @@ def main(argv: list[str]) -> int:
         })
     table = pd.DataFrame(rows)
     table.to_csv(RESULTS / "cost_per_step.csv", index=False)
+    tables = [(f"Column collapse, {args.cells[0]} x {args.cells[1]} cells, fixed dt "
+               f"{args.dt:g} s, {args.steps} steps, median of {args.repeats} interleaved runs", table)]
+    if not args.no_chute:
+        cost, wall = chute_benchmarks(args.repeats, args.chute_steps)
+        cost.to_csv(RESULTS / "chute_cost_per_step.csv", index=False)
+        wall.to_csv(RESULTS / "chute_wall_time.csv", index=False)
+        tables += [(f"3D chute (holyoakeChute38), fixed dt, {args.chute_steps} steps, median "
+                    f"of {args.repeats} interleaved runs", cost),
+                   (f"3D chute, adaptive step (maxCo 0.5), first {CHUTE_WINDOW:g} s from the "
+                    "tutorial's start, 2 ranks", wall)]
+        print(cost.to_string(index=False))
+        print(wall.to_string(index=False))
+    if not args.no_tts:
+        tts = time_to_solution(args.repeats)
+        tts.to_csv(RESULTS / "time_to_solution.csv", index=False)
+        tables.append((f"Time to solution: inclined plane, nz = {TTS_NZ}, from rest to within "
+                       f"{TTS_TOLERANCE:g} (relative L2 of u) of the Bagnold profile, serial, "
+                       f"wall time median of {args.repeats}", tts))
+        print(tts.to_string(index=False))
     report.write_markdown_report(
         PROJECT / "benchmarks" / "RESULTS.md", "granularInterFoam benchmarks",
-        tables=[(f"Column collapse, {args.cells[0]} x {args.cells[1]} cells, fixed dt "
-                 f"{args.dt:g} s, {args.steps} steps, median of {args.repeats} interleaved runs", table)],
+        tables=tables,
         notes=[f"Machine: {machine()}.",
                "Wall time per step from the solver's ExecutionTime over the time loop (start-up "
                "excluded), serial and MPI alike; peak RSS of serial runs (GNU time).",
                "interFoam-Newtonian: stock interFoam with a Newtonian grain phase (nu 1e-4 m2/s: larger values blow up its PISO corrector at this dt); "
                "interFoam-muI: stock interFoam with this library's muI viscosityModel.",
-               "Regenerate: benchmarks/run (options --repeats, --steps, --cells, --dt)."])
+               "Time to solution: the first written time (every 0.1 s) from which the error stays "
+               "below the tolerance; wall time of the solver at that step (start-up excluded "
+               "as ExecutionTime counts from the solver's start).",
+               "3D chute: hierarchical decomposition (2 1 1), cut across the chute's length; "
+               "the wall time per simulated second of the whole tutorial run is in its README.",
+               "Regenerate: benchmarks/run (options --repeats, --steps, --cells, --dt, "
+               "--chute-steps, --no-chute, --no-tts)."])
     print(table.to_string(index=False))
     return 0
 

@@ -98,9 +98,21 @@ SSH3D_RANGES: dict[str, tuple[float, float, bool]] = {
     **SSH_RANGES, "ny": (0.0, float("inf"), True),
 }
 
+#: The Holyoake & McElwaine chute: geometry, inflow, wall friction and gmsh resolution
+CHUTE_RANGES: dict[str, tuple[float, float, bool]] = {
+    "theta": (0.0, 90.0, False),
+    **{k: (0.0, float("inf"), False) for k in ("L", "W", "q", "hIn", "hAir", "d", "endTime")},
+    **{k: (0.0, float("inf"), True) for k in ("nx", "ny", "nzIn", "nzAir")},
+}
+
+#: Entries that may be 0 (closed lower bound), by case kind: frictionless chute walls,
+#: time averages from the start
+NON_NEGATIVE: dict[str, tuple[str, ...]] = {"holyoakeChute38": ("muW", "averageStart")}
+
 #: Ranges by case kind, for ``python -m granular_validation.caseinfo CASE [KIND]``
 RANGES: dict[str, dict[str, tuple[float, float, bool]]] = {
     "inclinedPlane": INCLINED_PLANE_RANGES, "SSH": SSH_RANGES, "SSH3D": SSH3D_RANGES,
+    "holyoakeChute38": CHUTE_RANGES,
 }
 
 
@@ -115,8 +127,12 @@ def friction_law(settings: dict[str, float | str]) -> "FrictionLaw":
 
 
 def check_settings(case: str | os.PathLike[str],
-                   ranges: dict[str, tuple[float, float, bool]] = INCLINED_PLANE_RANGES) -> None:
-    """Raise CaseSettingsError naming the file, keyword and allowed range of a bad entry."""
+                   ranges: dict[str, tuple[float, float, bool]] = INCLINED_PLANE_RANGES,
+                   non_negative: tuple[str, ...] = ()) -> None:
+    """Raise CaseSettingsError naming the file, keyword and allowed range of a bad entry.
+
+    ``ranges`` are open intervals; the keys of ``non_negative`` may also be 0.
+    """
     path = Path(case) / "system" / "caseSettings"
     settings = read_case_settings(case)
     for key, (low, high, integer) in ranges.items():
@@ -128,6 +144,13 @@ def check_settings(case: str | os.PathLike[str],
             kind = "an integer" if integer else "a number"
             raise CaseSettingsError(f"{path}: keyword '{key}' must be {kind} in "
                                     f"({low:g}, {high:g}), got {value}")
+    for key in non_negative:
+        if key not in settings:
+            raise CaseSettingsError(f"{path}: keyword '{key}' is missing")
+        value = settings[key]
+        if not isinstance(value, float) or not 0 <= value < float("inf"):
+            raise CaseSettingsError(f"{path}: keyword '{key}' must be a number in "
+                                    f"[0, inf), got {value}")
 
 
 if __name__ == "__main__":
@@ -139,7 +162,8 @@ if __name__ == "__main__":
               file=sys.stderr)
         sys.exit(2)
     try:
-        check_settings(sys.argv[1] if len(sys.argv) > 1 else ".", RANGES[kind])
-    except CaseSettingsError as err:
+        check_settings(sys.argv[1] if len(sys.argv) > 1 else ".", RANGES[kind],
+                       NON_NEGATIVE.get(kind, ()))
+    except (CaseSettingsError, FoamOutputError) as err:
         print(f"Error: {err}", file=sys.stderr)
         sys.exit(1)

@@ -38,7 +38,7 @@ import pandas as pd
 
 __all__ = [
     "FoamOutputError", "time_dirs", "latest_time", "read_sets", "read_all_sets",
-    "read_dat", "read_time_series",
+    "read_dat", "read_time_series", "read_internal_field", "read_patch_field",
 ]
 
 PathLike = str | os.PathLike[str]
@@ -480,22 +480,34 @@ def read_time_series(case: PathLike, function_object: str, file_name: str) -> pd
 
 
 
+def _field_text(path: PathLike) -> tuple[Path, str]:
+    path = Path(path)
+    if not path.is_file():
+        raise FoamOutputError(f"{path}: no such field file")
+    return path, path.read_text()
+
+
 def read_internal_field(path: PathLike) -> np.ndarray:
     """The internalField of an ascii OpenFOAM volume field file.
 
     A scalar field gives shape (n,), a vector field (n, 3); a uniform field raises
     (there is no cell count to expand it to). Non-finite values raise.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise FoamOutputError(f"{path}: no such field file")
-    text = path.read_text()
+    path, text = _field_text(path)
     m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
     if not m:
         raise FoamOutputError(f"{path}: no nonuniform ascii internalField")
     n = int(m.group(2))
-    body = text[m.end():]
-    if m.group(1) == "scalar":
+    values = _parse_values(path, m.group(1), n, text[m.end():])
+    if len(values) != n:
+        raise FoamOutputError(f"{path}: {len(values)} values for {n} cells (partial file?)")
+    if not np.all(np.isfinite(values)):
+        raise FoamOutputError(f"{path}: non-finite values")
+    return values
+
+
+def _parse_values(path: Path, kind: str, n: int, body: str) -> np.ndarray:
+    if kind == "scalar":
         end = body.find(")")
         try:
             values = np.array((body[:end] if end >= 0 else body).split()[:n], dtype=float)
@@ -503,8 +515,43 @@ def read_internal_field(path: PathLike) -> np.ndarray:
             raise FoamOutputError(f"{path}: unreadable value ({err})") from err
     else:
         values = np.array([v.split() for v in re.findall(r"\(([^()]*)\)", body)[:n]], dtype=float)
-    if len(values) != n:
-        raise FoamOutputError(f"{path}: {len(values)} values for {n} cells (partial file?)")
+    return values
+
+
+def read_patch_field(path: PathLike, patch: str, size: int | None = None) -> np.ndarray:
+    """The ``value`` of one patch of an ascii OpenFOAM volume field file.
+
+    A nonuniform list gives its values; a uniform value is repeated ``size`` times
+    (required then). A patch without a value (noSlip, zeroGradient...) raises, as do
+    a missing patch and non-finite values.
+    """
+    path, text = _field_text(path)
+    m = re.search(rf"\n\s*{re.escape(patch)}\s*\n\s*\{{", text)
+    if not m:
+        raise FoamOutputError(f"{path}: no patch '{patch}' in boundaryField")
+    depth, end = 1, m.end()
+    while depth and end < len(text):
+        depth += {"{": 1, "}": -1}.get(text[end], 0)
+        end += 1
+    block = text[m.end():end]
+    nonuniform = re.search(r"\bvalue\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", block)
+    if nonuniform:
+        n = int(nonuniform.group(2))
+        values = _parse_values(path, nonuniform.group(1), n, block[nonuniform.end():])
+        if len(values) != n:
+            raise FoamOutputError(f"{path}: patch '{patch}': {len(values)} values for {n} faces")
+    else:
+        uniform = re.search(r"\bvalue\s+uniform\s+(\([^()]*\)|[^;\s]+)\s*;", block)
+        if not uniform:
+            raise FoamOutputError(f"{path}: patch '{patch}' has no value entry")
+        if size is None:
+            raise FoamOutputError(f"{path}: patch '{patch}' is uniform: give its size")
+        token = uniform.group(1).strip("()").split()
+        try:
+            values = np.tile(np.array(token, dtype=float), (size, 1)).squeeze()
+        except ValueError as err:
+            raise FoamOutputError(f"{path}: patch '{patch}': unreadable value ({err})") from err
+        values = values.reshape(size, -1).squeeze(axis=1) if len(token) == 1 else values.reshape(size, -1)
     if not np.all(np.isfinite(values)):
-        raise FoamOutputError(f"{path}: non-finite values")
+        raise FoamOutputError(f"{path}: patch '{patch}': non-finite values")
     return values

@@ -8,6 +8,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -15,6 +16,9 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.ticker import NullLocator
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 PathLike = str | os.PathLike[str]
 #: An exact profile: values at the numeric points, (z, values) on its own grid, or f(z).
@@ -36,6 +40,16 @@ def _save(fig: Figure, path: PathLike, dpi: int = 120) -> Path:
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=dpi, format="png")
     return out
+
+
+def _finish(fig: Figure, axes: Sequence[Axes], path: PathLike, title: str = "") -> Path:
+    """Grid and legend on every panel, the title, and the PNG."""
+    for axis in axes:
+        axis.grid(alpha=0.3)
+        axis.legend(fontsize="x-small")
+    if title:
+        fig.suptitle(title, fontsize="medium")
+    return _save(fig, path)
 
 
 def _exact_curve(z: np.ndarray, exact: ExactProfile) -> tuple[np.ndarray, np.ndarray]:
@@ -258,3 +272,91 @@ def plot_heap_3d(profiles: Mapping[str, Series], quasi2d: Series, hc: float, sur
     if title:
         fig.suptitle(title, fontsize="medium")
     return _save(fig, path)
+
+
+def plot_chute(x: npt.ArrayLike, surface: Mapping[str, npt.ArrayLike],
+               mu: Mapping[str, npt.ArrayLike],
+               across: tuple[npt.ArrayLike, Mapping[str, npt.ArrayLike]],
+               depth: Mapping[str, npt.ArrayLike], L: float, W: float, tan_theta: float,
+               mu_range: tuple[float, float], interior: tuple[float, float], path: PathLike,
+               title: str = "") -> Path:
+    """Chute flow in the manner of Holyoake & McElwaine's Fig. 23: (a) surface
+    velocities along the chute, (b) effective friction coefficients along it with
+    tanθ, μs and μ2 and the interior where they are compared shaded, (c) surface
+    velocity across the width at several stations, (d) flow depth."""
+    fig = Figure(figsize=(10.0, 7.6), layout="constrained")
+    FigureCanvasAgg(fig)
+    (ax, bx), (cx, dx) = fig.subplots(2, 2)
+    xs = np.asarray(x, dtype=float)
+    for k, (name, u) in enumerate(surface.items()):
+        ax.plot(xs, np.asarray(u, dtype=float), "-", color=f"C{k}", label=name)
+    ax.set_xlabel("distance down the chute x [m]")
+    ax.set_ylabel("velocity [m/s]")
+    ax.set_title("(a) surface velocities", fontsize="medium", loc="left")
+    for k, (name, m) in enumerate(mu.items()):
+        bx.plot(xs, np.asarray(m, dtype=float), "-" if k % 2 == 0 else "--", color=f"C{k}",
+                label=name)
+    bx.axhline(tan_theta, color="k", lw=1, label=f"tanθ = {tan_theta:.3f}")
+    for value, name in zip(mu_range, ("μs", "μ2")):
+        bx.axhline(value, color="grey", ls=":", lw=1)
+        bx.annotate(name, (xs[-1], value), fontsize="x-small", va="bottom", ha="right")
+    bx.axvspan(interior[0] * L, (1 - interior[1]) * L, color="0.9", zorder=0,
+               label="compared")
+    bx.set_xlabel("distance down the chute x [m]")
+    bx.set_ylabel("effective friction μ")
+    bx.set_title("(b) effective friction", fontsize="medium", loc="left")
+    y, profiles = across
+    ys = np.asarray(y, dtype=float) / W
+    for k, (name, u) in enumerate(profiles.items()):
+        cx.plot(ys, np.asarray(u, dtype=float), "o-", ms=3, color=f"C{k}", label=f"x = {name}")
+    cx.set_xlim(0, 1)
+    cx.set_xlabel("position across the width y/W")
+    cx.set_ylabel("surface velocity [m/s]")
+    cx.set_title("(c) across the width", fontsize="medium", loc="left")
+    for k, (name, h) in enumerate(depth.items()):
+        dx.plot(xs, 1e3 * np.asarray(h, dtype=float), "-", color=f"C{k}", label=name)
+    dx.set_ylim(bottom=0)
+    dx.set_xlabel("distance down the chute x [m]")
+    dx.set_ylabel("flow depth [mm]")
+    dx.set_title("(d) flow depth", fontsize="medium", loc="left")
+    return _finish(fig, (ax, bx, cx, dx), path, title)
+
+
+def plot_chute_study(table: pd.DataFrame, profiles: Mapping[str, pd.DataFrame],
+                     steady_mu: float, path: PathLike) -> Path:
+    """Chute study: (a) centreline surface velocity along the chute for every run
+    (colour: θ; line style: q), (b) the effective friction of the last third of the
+    chute against θ, split into base and walls, with tanθ and the band where the
+    flow counts as steady; marker: the regime."""
+    fig, (ax, bx) = _figure(2, width=5.2, height=4.4)
+    thetas = sorted(set(table["theta [deg]"]))
+    fluxes = sorted(set(table["q [kg/s]"]))
+    styles = ("--", "-", ":", "-.")
+    for (_, row), (name, along) in zip(table.iterrows(), profiles.items()):
+        k, j = thetas.index(row["theta [deg]"]), fluxes.index(row["q [kg/s]"])
+        ax.plot(along["x"], along["u_surface_centre"], styles[j % 4], color=f"C{k}",
+                label=f"θ = {row['theta [deg]']:g}°" if j == len(fluxes) // 2 else None)
+    for j, q in enumerate(fluxes):
+        ax.plot([], [], styles[j % 4], color="k", label=f"q = {q:g} kg/s")
+    ax.set_xlabel("distance down the chute x [m]")
+    ax.set_ylabel("centreline surface velocity [m/s]")
+    ax.set_title("(a) surface velocity", fontsize="medium", loc="left")
+    t = np.linspace(min(thetas) - 0.5, max(thetas) + 0.5, 50)
+    tan = np.tan(np.radians(t))
+    bx.plot(t, tan, "k-", lw=1, label="tanθ")
+    bx.fill_between(t, tan - steady_mu, tan + steady_mu, color="0.85", label="steady band")
+    markers = {"steady": "o", "developing": "D", "accelerating": "^", "decelerating": "v"}
+    for j, q in enumerate(fluxes):
+        rows = table[table["q [kg/s]"] == q]
+        th = rows["theta [deg]"].to_numpy() + 0.15 * (j - (len(fluxes) - 1) / 2)
+        bx.plot(th, rows["mu_base"], "s", mfc="none", color=f"C{j}", ms=4)
+        for x, m, r in zip(th, rows["mu_stress"], rows["regime"]):
+            bx.plot(x, m, markers[r], color=f"C{j}", ms=6)
+        bx.plot([], [], "o", color=f"C{j}", label=f"base + walls, q = {q:g}")
+    bx.plot([], [], "s", mfc="none", color="k", label="base alone")
+    for r, m in markers.items():
+        bx.plot([], [], m, color="0.4", label=r)
+    bx.set_xlabel("chute angle θ [deg]")
+    bx.set_ylabel("effective friction, last third of the chute")
+    bx.set_title("(b) friction and regime", fontsize="medium", loc="left")
+    return _finish(fig, (ax, bx), path)

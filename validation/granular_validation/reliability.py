@@ -35,12 +35,16 @@ VALIDATION_DIR = Path(__file__).resolve().parents[1]
 TESTS_DIR = VALIDATION_DIR / "tests"
 DEFAULT_OUTPUT = VALIDATION_DIR / "RELIABILITY.md"
 
-#: The tests run, relative to ``validation/`` (of the Coulomb wall only its bad input)
+#: The tests run, relative to ``validation/`` (of the Coulomb wall only its bad input,
+#: of the chute its restart and its balances)
 TESTS = (
     "tests/test_bad_input.py",
     "tests/test_coulomb_wall.py::test_bad_wall_friction_stops_before_first_step",
     "tests/test_reliability.py",
     "tests/test_solver_smoke.py",
+    "tests/test_stress_cases.py",
+    "tests/test_chute.py::test_chute_restart_continues_run_and_averages",
+    "tests/test_chute.py::test_coarse_chute_balances_mass_and_momentum",
 )
 
 #: Command that regenerates the report, from the repository root

@@ -18,7 +18,7 @@ from .foamio import FoamOutputError
 
 #: What a copy of a case leaves out: the outputs of runs made in the source folder
 RUN_OUTPUTS = shutil.ignore_patterns("0", "[1-9]*", "0.[0-9]*", "processor*", "postProcessing",
-                                 "log.*", "validation", "polyMesh")
+                                 "log.*", "validation", "polyMesh", "*.msh")
 
 
 @dataclass(frozen=True)
@@ -38,11 +38,13 @@ def prepare(tutorial: Path, case: Path, settings: dict[str, str]) -> Path:
         shutil.copytree(case / "0.orig", case / "0")
     for key, value in settings.items():
         set_case_setting(case, key, value)
-    for app in ("blockMesh", "setFields"):
-        if app == "setFields" and not (case / "system" / "setFieldsDict").is_file():
+    # A case meshed otherwise than by blockMesh (gmsh) has its own Allmesh script
+    mesher = ["./Allmesh"] if (case / "Allmesh").is_file() else ["blockMesh"]
+    for app in (mesher, ["setFields"]):
+        if app == ["setFields"] and not (case / "system" / "setFieldsDict").is_file():
             continue
-        with open(case / f"log.{app}", "w") as log:
-            subprocess.run([app], cwd=case, check=True, stdout=log, stderr=subprocess.STDOUT)
+        with open(case / f"log.{Path(app[0]).name}", "w") as log:
+            subprocess.run(app, cwd=case, check=True, stdout=log, stderr=subprocess.STDOUT)
     return case
 
 

@@ -128,7 +128,11 @@ def test_solver_stops_before_first_step(tutorial, what: str, tutorial_name: str,
      ("inclinedPlane", "h", "-0.01"), ("inclinedPlane", "endTime", "0"),
      ("SSH", "W", "0"), ("SSH", "W", "-0.05"), ("SSH", "muW", "0"), ("SSH", "muW", "-0.2"),
      ("SSH", "H", "0"), ("SSH", "theta", "90"), ("SSH", "nzAir", "0"),
-     ("SSH3D", "ny", "0"), ("SSH3D", "muW", "-0.1")],
+     ("SSH3D", "ny", "0"), ("SSH3D", "muW", "-0.1"),
+     ("holyoakeChute38", "theta", "-38"), ("holyoakeChute38", "W", "0"),
+     ("holyoakeChute38", "muW", "-0.35"), ("holyoakeChute38", "q", "0"),
+     ("holyoakeChute38", "nx", "0"), ("holyoakeChute38", "nzIn", "2.5"),
+     ("holyoakeChute38", "averageStart", "-1")],
 )
 def test_bad_case_settings(tmp_path: Path, tutorial_name: str, entry: str, value: str) -> None:
     """A tutorial's Allrun stops before meshing, naming caseSettings and the keyword."""
@@ -141,3 +145,4 @@ def test_bad_case_settings(tmp_path: Path, tutorial_name: str, entry: str, value
     assert proc.returncode != 0
     assert "caseSettings" in out and f"'{entry}'" in out, out[-1000:]
     assert not (case / "constant" / "polyMesh").exists()
+    assert not (case / "constant" / "chute.msh").exists()

@@ -265,3 +265,61 @@ def test_read_internal_field_scalar_vector_and_errors(tmp_path) -> None:
     uniform.write_text("internalField uniform 0;\n")
     with pytest.raises(FoamOutputError):
         read_internal_field(uniform)
+
+
+PATCH_FILE = """internalField   nonuniform List<vector> 2((1 0 0) (2 0 0));
+boundaryField
+{
+    base
+    {
+        type            calculated;
+        value           nonuniform List<vector>
+2
+(
+(262.7 2.18 0)
+(233.9 -0.2 0)
+)
+;
+    }
+    inlet
+    {
+        type            fixedValue;
+        value           uniform (1.9 0 0);
+    }
+    pressure
+    {
+        type            calculated;
+        value           nonuniform List<scalar> 3(1 2.5 -4);
+    }
+    wall
+    {
+        type            noSlip;
+    }
+    broken
+    {
+        type            calculated;
+        value           nonuniform List<scalar> 3(1 nan 2);
+    }
+}
+"""
+
+
+def test_read_patch_field_values_and_errors(tmp_path) -> None:
+    """Nonuniform and uniform patch values; a patch without a value, a missing patch,
+    a uniform patch without its size and non-finite values raise, naming the patch."""
+    import numpy as np
+    import pytest
+
+    from granular_validation.foamio import FoamOutputError, read_patch_field
+
+    path = tmp_path / "U"
+    path.write_text(PATCH_FILE)
+    assert np.allclose(read_patch_field(path, "base"), [[262.7, 2.18, 0], [233.9, -0.2, 0]])
+    assert np.allclose(read_patch_field(path, "pressure"), [1, 2.5, -4])
+    inlet = read_patch_field(path, "inlet", size=4)
+    assert inlet.shape == (4, 3) and np.allclose(inlet[:, 0], 1.9)
+    for patch, message, size in (("wall", "no value", None), ("outlet", "no patch", None),
+                                 ("inlet", "give its size", None),
+                                 ("broken", "non-finite", None)):
+        with pytest.raises(FoamOutputError, match=message):
+            read_patch_field(path, patch, size)

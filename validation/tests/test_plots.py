@@ -51,3 +51,21 @@ def test_plot_flow_rule_and_time_series(tmp_path):
                                       ylabel="u", vlines={"0.1%": 4.2}))
     assert_png(plots.plot_time_series(t, {"|u-u_end|": np.exp(-t / 0.61)}, tmp_path / "log.png",
                                       logy=True))
+
+
+def test_plot_chute_and_study(tmp_path):
+    import pandas as pd
+
+    x = np.linspace(0.015, 2.985, 100)
+    u = 1.9 + 0.6 * x
+    mu = {"stresses": 0.66 + 0 * x, "momentum": 0.66 + 0.01 * np.sin(x)}
+    across = (np.linspace(0.00625, 0.19375, 16), {"0.5 L": 3 - (np.linspace(-1, 1, 16) ** 8)})
+    out = plots.plot_chute(x, {"centre": u, "wall": 0.95 * u}, mu, across,
+                           {"centre": 0.03 - 0.003 * x}, 3.0, 0.2, math.tan(math.radians(38)),
+                           (0.54, 0.68), (0.2, 0.1), tmp_path / "chute.png", title="chute")
+    assert_png(out)
+    table = pd.DataFrame({"theta [deg]": [34.0, 38.0], "q [kg/s]": [17.8, 17.8],
+                          "mu_base": [0.6, 0.64], "mu_stress": [0.66, 0.67],
+                          "regime": ["developing", "accelerating"]})
+    along = pd.DataFrame({"x": x, "u_surface_centre": u})
+    assert_png(plots.plot_chute_study(table, {"a": along, "b": along}, 0.02, tmp_path / "s.png"))

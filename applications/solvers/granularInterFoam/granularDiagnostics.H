@@ -52,3 +52,38 @@
             << tab << st.maxI << tab << runTime.deltaTValue() << endl;
     }
 }
+
+if (openPatches.size())
+{
+    scalarField fluxes(openPatches.size(), Zero);
+    forAll(openPatches, i)
+    {
+        fluxes[i] = gSum(alphaPhi10.boundaryField()[openPatches[i]]);
+    }
+
+    if (patchFluxesFile.valid())
+    {
+        patchFluxesFile() << runTime.value();
+        for (const scalar flux : fluxes)
+        {
+            patchFluxesFile() << tab << flux;
+        }
+        patchFluxesFile() << endl;
+    }
+}
+
+// Every step, for time averages (fieldAverage) as well as the written fields
+{
+    forAll(wallShearStress.boundaryField(), patchi)
+    {
+        if (isA<wallFvPatch>(mesh.boundary()[patchi]))
+        {
+            const vectorField n(mesh.boundary()[patchi].nf());
+            const vectorField tau
+            (
+                -mu.boundaryField()[patchi]*U.boundaryField()[patchi].snGrad()
+            );
+            wallShearStress.boundaryFieldRef()[patchi] = tau - n*(n & tau);
+        }
+    }
+}

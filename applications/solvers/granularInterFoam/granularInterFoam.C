@@ -65,7 +65,12 @@ Description
       inclined plane; with it the Courant number sets the step).
     - Every time step: granular volume, kinetic energy, max |U| of the
       granular phase and rheology statistics (cap and pMin activity) on the
-      log and in postProcessing/granularDiagnostics/<startTime>/.
+      log and in postProcessing/granularDiagnostics/<startTime>/; the
+      granular volume flux through every open patch (inflow, outflow) in
+      patchFluxes.dat there; and the field wallShearStress [Pa], the shear
+      stress the flow exerts on each wall from the solver's own wall flux
+      (-mu_b snGrad(U), tangential), written with the fields and averageable
+      with fieldAverage.
 
 Usage
     Optional constant/granularProperties:
@@ -93,6 +98,12 @@ Usage
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "OFstream.H"
+#include "wallFvPatch.H"
+#include "wallPolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
+#include "wedgePolyPatch.H"
+#include "emptyPolyPatch.H"
 #include "granularInput.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
