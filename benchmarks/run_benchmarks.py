@@ -219,6 +219,7 @@ def time_to_solution(repeats: int) -> pd.DataFrame:
     rows = []
     walls: dict[str, list[float]] = {name: [] for name, _, _ in TTS_VARIANTS}
     reached: dict[str, tuple[float, int, float]] = {}
+    failed: set[str] = set()
     for repeat in range(repeats):
         for name, settings, edits in TTS_VARIANTS:
             case = WORK / f"tts-{len(walls[name])}-{re.sub(r'[^A-Za-z0-9]+', '_', name)}"
@@ -231,11 +232,9 @@ def time_to_solution(repeats: int) -> pd.DataFrame:
                 _foam_set(case, file, entry, value)
             proc = subprocess.run(["granularInterFoam"], cwd=case, capture_output=True, text=True)
             if proc.returncode != 0:
-                rows.append({"variant": name, "simulated [s]": float("nan"), "steps": -1,
-                             "wall [s]": float("nan"), "final L2(u)": float("nan"),
-                             "note": "failed"})
+                failed.add(name)
                 shutil.rmtree(case)
-                break
+                continue
             # (simulated time, step number, wall clock) of every step
             steps = [(float(t), i + 1, float(w)) for i, (t, w) in enumerate(re.findall(
                 r"^Time = ([\d.e+-]+)$.*?ExecutionTime = ([\d.e+-]+) s", proc.stdout,
@@ -251,11 +250,15 @@ def time_to_solution(repeats: int) -> pd.DataFrame:
             shutil.rmtree(case)
     for name, _, _ in TTS_VARIANTS:
         if name not in reached:
+            rows.append({"variant": name, "simulated [s]": float("nan"), "steps": -1,
+                         "wall [s]": float("nan"), "final L2(u)": float("nan"),
+                         "note": "failed"})
             continue
         first, n_steps, final = reached[name]
         rows.append({"variant": name, "simulated [s]": first, "steps": n_steps,
                      "wall [s]": statistics.median(walls[name]), "final L2(u)": final,
-                     "note": ""})
+                     "note": "failed in a repeat" if name in failed else
+                     ("never within the tolerance" if first != first else "")})
     return pd.DataFrame(rows)
 
 
@@ -310,6 +313,7 @@ def main(argv: list[str]) -> int:
         })
     table = pd.DataFrame(rows)
     table.to_csv(RESULTS / "cost_per_step.csv", index=False)
+    memory_note = ""
     tables = [(f"Column collapse, {args.cells[0]} x {args.cells[1]} cells, fixed dt "
                f"{args.dt:g} s, {args.steps} steps, median of {args.repeats} interleaved runs", table)]
     if not args.no_chute:
@@ -322,6 +326,14 @@ def main(argv: list[str]) -> int:
                     "tutorial's start, 2 ranks", wall)]
         print(cost.to_string(index=False))
         print(wall.to_string(index=False))
+        serial = cost[cost["ranks"] == 1].set_index("variant")
+        small, large = serial.loc["chute-default-1rank"], serial.loc["chute-fine-1rank"]
+        marginal = (large["peak RSS [MiB]"] - small["peak RSS [MiB]"]) \
+            / (large["cells"] - small["cells"]) * 1e6
+        memory_note = (f"Memory: {marginal:.0f} MiB per million cells beyond a fixed "
+                       f"{small['peak RSS [MiB]'] - marginal * small['cells'] / 1e6:.0f} MiB "
+                       "(peak RSS of the serial chute runs on the two meshes; 3D hexahedra, "
+                       "two phases, the rheology's fields).")
     if not args.no_tts:
         tts = time_to_solution(args.repeats)
         tts.to_csv(RESULTS / "time_to_solution.csv", index=False)
@@ -333,17 +345,21 @@ def main(argv: list[str]) -> int:
         PROJECT / "benchmarks" / "RESULTS.md", "granularInterFoam benchmarks",
         tables=tables,
         notes=[f"Machine: {machine()}.",
-               "Wall time per step from the solver's ExecutionTime over the time loop (start-up "
+               "Time per step from the solver's ExecutionTime over the time loop (start-up "
                "excluded), serial and MPI alike; peak RSS of serial runs (GNU time).",
                "interFoam-Newtonian: stock interFoam with a Newtonian grain phase (nu 1e-4 m2/s: larger values blow up its PISO corrector at this dt); "
                "interFoam-muI: stock interFoam with this library's muI viscosityModel.",
                "Time to solution: the first written time (every 0.1 s) from which the error stays "
-               "below the tolerance; wall time of the solver at that step (start-up excluded "
-               "as ExecutionTime counts from the solver's start).",
+               "below the tolerance; the solver's ExecutionTime at that step, start-up (mesh "
+               "and fields read) included. maxCo 2 and 5 give the same run: maxDeltaT "
+               "(0.05 s) caps both.",
+               "Times are the solver's ExecutionTime: the CPU time of the (master) process. "
+               "Serial runs do not wait; Open MPI's ranks busy-poll while they wait, so it is "
+               "the wall time there too (ClockTime, in whole seconds, agrees).",
                "3D chute: hierarchical decomposition (2 1 1), cut across the chute's length; "
                "the wall time per simulated second of the whole tutorial run is in its README.",
                "Regenerate: benchmarks/run (options --repeats, --steps, --cells, --dt, "
-               "--chute-steps, --no-chute, --no-tts)."])
+               "--chute-steps, --no-chute, --no-tts)."] + ([memory_note] if memory_note else []))
     print(table.to_string(index=False))
     return 0
 

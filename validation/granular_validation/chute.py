@@ -7,7 +7,7 @@ Reads the case's ``system/caseSettings``, the fields of the latest (or given) ti
 (U, alpha.grains, pGrain and the solver's ``wallShearStress``; cell centres and
 volumes are written with ``postProcess`` when absent) and the granular patch fluxes
 (``postProcessing/granularDiagnostics/*/patchFluxes.dat``). A chute this steep
-carries roll waves (Froude numbers of 5 to 10): where the case's ``fieldAverage``
+carries roll waves (Froude numbers of 4 to 7): where the case's ``fieldAverage``
 has written time averages since ``averageStart`` (UMean, UPrime2Mean,
 alpha.grainsMean, pGrainMean, wallShearStressMean) those are used, and the
 fluxes are averaged over the same window. The mesh is the
@@ -33,7 +33,9 @@ the base):
     tanθ − u_s (du_s/dx)/(g cosθ).
 
   The two first differ by the depth-integrated pressure gradient, d/dx ∫ p dA over
-  the basal normal force (≈ dh/dx), which the balance as written leaves out;
+  the basal normal force (≈ dh/dx), which the balance as written leaves out, and by
+  any non-hydrostatic part of the basal pressure (μ_stress divides by the basal
+  pGrain, μ_momentum by the weight m g cosθ);
 - the granular mass fluxes through the inlet and the outlet over the averaging
   window (or the last quarter of the run), and their balance (steady state:
   outflow = inflow).
@@ -161,33 +163,37 @@ def _gradient(f: np.ndarray, dx: float) -> np.ndarray:
     return np.gradient(f, dx)
 
 
-def mass_fluxes(case: Path, prm: ChuteParameters
+def mass_fluxes(case: Path, prm: ChuteParameters, end: float | None = None
                 ) -> tuple[float, float, float, tuple[float, float], pd.DataFrame]:
     """Inflow and outflow granular mass fluxes [kg/s] averaged from averageStart (or
-    over the last FLUX_WINDOW of the run), the relative change of the granular volume
-    over that window, the window, and the whole history (time, inlet, outlet in kg/s)."""
+    over the last FLUX_WINDOW of the run) to ``end`` (default: the last step), the
+    relative change of the granular volume over that window, the window, and the whole
+    history (time, inlet, outlet in kg/s)."""
     fluxes = foamio.read_time_series(case, "granularDiagnostics", "patchFluxes.dat")
     diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
     for name in ("inlet", "outlet"):
         if name not in fluxes.columns:
             raise foamio.FoamOutputError(f"{case}: patchFluxes.dat has no '{name}' column")
     t = fluxes["Time"].to_numpy()
+    if len(t) < 2:
+        raise foamio.FoamOutputError(f"{case}: fewer than two steps in patchFluxes.dat")
+    stop = t[-1] if end is None else end
     start = prm.average_start if prm.average_start is not None \
-        else t[-1] - FLUX_WINDOW * (t[-1] - t[0])
-    window = t >= start
+        else stop - FLUX_WINDOW * (stop - t[0])
+    window = (t >= start) & (t <= stop * (1 + 1e-12))
     if window.sum() < 2:
-        raise foamio.FoamOutputError(f"{case}: too few time steps after {start:g} s in "
+        raise foamio.FoamOutputError(f"{case}: too few time steps in {start:g}–{stop:g} s in "
                                      f"patchFluxes.dat (has the run reached averageStart?)")
-    # Time-weighted means (steps vary)
-    w = np.gradient(t)[window]
+    # Each flux belongs to its step (t[n-1], t[n]]: weighted by the step length
+    w = np.diff(t, prepend=t[0] - (t[1] - t[0]))[window]
     mass_in = -prm.rho_bulk * float(np.average(fluxes["inlet"].to_numpy()[window], weights=w))
     mass_out = prm.rho_bulk * float(np.average(fluxes["outlet"].to_numpy()[window], weights=w))
     td, vol = diag["Time"].to_numpy(), diag["volume"].to_numpy()
-    vwin = vol[td >= start]
+    vwin = vol[(td >= start) & (td <= stop * (1 + 1e-12))]
     volume_change = float((vwin[-1] - vwin[0]) / vwin[0])
     history = pd.DataFrame({"time": t, "inflow": -prm.rho_bulk * fluxes["inlet"].to_numpy(),
                             "outflow": prm.rho_bulk * fluxes["outlet"].to_numpy()})
-    return mass_in, mass_out, volume_change, (float(start), float(t[-1])), history
+    return mass_in, mass_out, volume_change, (float(start), float(stop)), history
 
 
 def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, dict[str, pd.DataFrame]]:
@@ -238,7 +244,8 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, di
         if len(cells) == 0:
             raise foamio.FoamOutputError(f"{d}: column {c} of the chute has no cells")
         z_c = C[cells, 2]
-        z_probe = depth[c] - 0.5 * float(dz[cells][np.searchsorted(z_c, depth[c]).clip(0, len(cells) - 1)])
+        top = np.searchsorted(z_c + 0.5 * dz[cells], depth[c]).clip(0, len(cells) - 1)
+        z_probe = depth[c] - 0.5 * float(dz[cells][top])    # the cell holding z = h
         u_surface[c] = np.interp(z_probe, z_c, U[cells, 0])
     depth = depth.reshape(nx, ny)
     u_surface = u_surface.reshape(nx, ny)
@@ -251,10 +258,13 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, di
     mu_surface = tan - u_s * _gradient(u_s, prm.dx) / (prm.g * cos)
 
     # Stresses on the base and the side walls, summed over each slice
-    def patch(field: str, name: str) -> np.ndarray:
-        return foamio.read_patch_field(d / field, name)
+    cf_base = foamio.read_patch_field(d / "C", "base")
+    cf_wall = foamio.read_patch_field(d / "C", "sideWalls")
 
-    cf_base, cf_wall = patch("C", "base"), patch("C", "sideWalls")
+    def patch(field: str, name: str) -> np.ndarray:
+        size = len(cf_base) if name == "base" else len(cf_wall)
+        return foamio.read_patch_field(d / field, name, size)
+
     tau_base = patch(f"wallShearStress{suffix}", "base")
     tau_wall = patch(f"wallShearStress{suffix}", "sideWalls")
     p_base = patch(f"pGrain{suffix}", "base")
@@ -271,7 +281,7 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, di
 
     interior = (x > INTERIOR[0] * prm.L) & (x < (1 - INTERIOR[1]) * prm.L)
     difference = np.abs(mu_stress - mu_momentum)[interior]
-    mass_in, mass_out, volume_change, window, history = mass_fluxes(case, prm)
+    mass_in, mass_out, volume_change, window, history = mass_fluxes(case, prm, float(t))
 
     result = ChuteResult(
         time=float(t), window=window, averaged=averaged, mass_in=mass_in, mass_out=mass_out,
@@ -344,8 +354,11 @@ def write_outputs(case: Path, result: ChuteResult, tables: dict[str, pd.DataFram
                f"{INTERIOR[0]:.0%}–{1 - INTERIOR[1]:.0%} of the chute.",
                "μ_momentum leaves out the depth-integrated pressure gradient (≈ dh/dx): it "
                "differs from μ_stress by that much where the depth changes.",
-               f"tanθ = {math.tan(prm.theta):.3f} > μ2 = {prm.mu_2:g}: the base alone cannot "
-               "hold a steady uniform flow; the walls add μw h/W."])
+               (f"tanθ = {math.tan(prm.theta):.3f} > μ2 = {prm.mu_2:g}: the base alone cannot "
+                "hold a steady uniform flow; the walls add μw h/W."
+                if math.tan(prm.theta) > prm.mu_2 else
+                f"tanθ = {math.tan(prm.theta):.3f} < μ2 = {prm.mu_2:g}: a steady uniform flow "
+                "exists, with μ(I) = tanθ − μw h/W at the base.")])
     return png
 
 

@@ -3,8 +3,7 @@
 Runs the holyoakeChute38 tutorial over chute angles θ (34° to 42°) and inflow mass
 fluxes q with PyFoam on both cores (mesh 60 × 8 × (8 + 8) over the tutorial's 3 m ×
 0.2 m chute, an air gap as deep as the inflow, 5 s of which the last 2 s are
-time-averaged), and classifies each flow over the last third of the chute
-(x/L from 0.6 to 0.9) by its mean effective friction μ_stress (base + walls, see
+time-averaged), and classifies each flow over x/L = 0.6 to 0.9 by its mean effective friction μ_stress (base + walls, see
 :mod:`granular_validation.chute`) against tanθ:
 
 - *steady within the chute*: |tanθ − μ_stress| < :data:`STEADY_MU` (the mean
@@ -114,7 +113,7 @@ def write_outputs(out: Path, table: pd.DataFrame, profiles: dict[str, pd.DataFra
         notes.append(f"Wall time of the study: {wall_time:.0f} s on 2 cores.")
     report.write_markdown_report(
         out / "chute_study.md", "Chute flows over θ and q: steady or accelerating",
-        tables=[("Effective friction over the last third of the chute", table)],
+        tables=[(f"Effective friction over x/L = {REACH[0]:g}–{REACH[1]:g}", table)],
         figures=[("Surface velocity along the chute; friction against θ", png.name)],
         notes=notes)
     return png

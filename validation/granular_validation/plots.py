@@ -325,8 +325,8 @@ def plot_chute(x: npt.ArrayLike, surface: Mapping[str, npt.ArrayLike],
 def plot_chute_study(table: pd.DataFrame, profiles: Mapping[str, pd.DataFrame],
                      steady_mu: float, path: PathLike) -> Path:
     """Chute study: (a) centreline surface velocity along the chute for every run
-    (colour: θ; line style: q), (b) the effective friction of the last third of the
-    chute against θ, split into base and walls, with tanθ and the band where the
+    (colour: θ; line style: q), (b) the effective friction over x/L = 0.6–0.9
+    against θ, split into base and walls, with tanθ and the band where the
     flow counts as steady; marker: the regime."""
     fig, (ax, bx) = _figure(2, width=5.2, height=4.4)
     thetas = sorted(set(table["theta [deg]"]))
@@ -357,6 +357,6 @@ def plot_chute_study(table: pd.DataFrame, profiles: Mapping[str, pd.DataFrame],
     for r, m in markers.items():
         bx.plot([], [], m, color="0.4", label=r)
     bx.set_xlabel("chute angle θ [deg]")
-    bx.set_ylabel("effective friction, last third of the chute")
+    bx.set_ylabel("effective friction, x/L = 0.6–0.9")
     bx.set_title("(b) friction and regime", fontsize="medium", loc="left")
     return _finish(fig, (ax, bx), path)

@@ -5,8 +5,10 @@ hydrostatic start, the solver smoke case) with pytest, reads their outcomes and
 durations from pytest's junit XML and writes ``OUT`` (default
 ``validation/RELIABILITY.md``): the machine, a table of every bad input tried (file,
 keyword, change, result), the tolerance each other test asserts and what it measured
-(from the test's docstring, so no figure is copied here), and the durations. The report
-is written even when a test fails; the exit status is then 1.
+(from the test's docstring, so no figure is copied here), and the durations. Then (unless
+``--no-tutorials``) every tutorial's ``Allrun`` on its default settings, each in a scratch
+copy: whether it reached its endTime, its wall time and the last line it printed. The
+report is written even when a test fails; the exit status is then 1.
 """
 
 from __future__ import annotations
@@ -277,9 +279,47 @@ def run_tests(junit: Path) -> tuple[int, float]:
     return proc.returncode, time.monotonic() - start
 
 
+TUTORIALS_DIR = VALIDATION_DIR.parent / "tutorials" / "granularInterFoam"
+
+
+def _end_time_reached(case: Path) -> tuple[float, float]:
+    """(latest written time, endTime of caseSettings) of a run case."""
+    from . import foamio
+    from .caseinfo import read_case_settings
+
+    end = float(read_case_settings(case)["endTime"])
+    try:
+        latest = float(foamio.latest_time(case))
+    except foamio.FoamOutputError:
+        latest = float("nan")
+    return latest, end
+
+
+def run_tutorials(scratch: Path) -> pd.DataFrame:
+    """Every tutorial's Allrun on its defaults, in a copy under ``scratch``."""
+    from .study import RUN_OUTPUTS
+
+    rows = []
+    for tutorial in sorted(p for p in TUTORIALS_DIR.iterdir() if (p / "Allrun").is_file()):
+        case = scratch / tutorial.name
+        shutil.copytree(tutorial, case, ignore=RUN_OUTPUTS)
+        start = time.monotonic()
+        proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+        wall = time.monotonic() - start
+        latest, end = _end_time_reached(case)
+        lines = [line for line in (proc.stdout + proc.stderr).splitlines() if line.strip()]
+        rows.append({"tutorial": tutorial.name, "Allrun exit status": proc.returncode,
+                     "endTime [s]": end, "latest time written [s]": latest,
+                     "reached endTime": proc.returncode == 0 and abs(latest - end) < 1e-6 * end,
+                     "wall time [s]": wall, "last line": lines[-1][:160] if lines else ""})
+    return pd.DataFrame(rows)
+
+
 def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, str],
-                 wall_time: float, returncode: int) -> Path:
-    """Write the reliability report of ``results`` to ``path``; returns the path."""
+                 wall_time: float, returncode: int,
+                 tutorials: pd.DataFrame | None = None) -> Path:
+    """Write the reliability report of ``results`` (and of the tutorials' runs, if given)
+    to ``path``; returns the path."""
     bad = bad_input_table(results)
     n_failed = sum(r.failed for r in results)
     run = {**machine,
@@ -304,17 +344,25 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
              "rheology inputs."]
     notes += [f"{r.outcome} `{r.test_id}`: {r.message}" for r in results
               if r.outcome != "pass"]
+    tables = [("Machine and run", pd.DataFrame(run.items(), columns=["item", "value"])),
+              (f"Bad inputs: {len(bad)} tried, {n_rejected} stopped as required", bad),
+              ("Tolerances asserted and values measured", tolerance_table(results)),
+              ("Durations per test function (its parametrizations together)",
+               duration_table(results))]
+    if tutorials is not None:
+        n_ok = int(tutorials["reached endTime"].sum())
+        tables.append((f"Every tutorial's Allrun on its defaults: {n_ok} of {len(tutorials)} "
+                       "reached their endTime", tutorials))
+        notes.append("Tutorials: each `./Allrun` runs in a scratch copy of the tutorial "
+                     "(mesh, run, its validation); the last line is its summary.")
     return report.write_markdown_report(
-        path, "granularInterFoam: reliability",
-        tables=[("Machine and run", pd.DataFrame(run.items(), columns=["item", "value"])),
-                (f"Bad inputs: {len(bad)} tried, {n_rejected} stopped as required", bad),
-                ("Tolerances asserted and values measured", tolerance_table(results)),
-                ("Durations per test function (its parametrizations together)",
-                 duration_table(results))],
+        path, "granularInterFoam: reliability", tables=tables,
         notes=notes, float_format="{:.2f}")
 
 
 def main(argv: list[str]) -> int:
+    with_tutorials = "--no-tutorials" not in argv
+    argv = [a for a in argv if a != "--no-tutorials"]
     out = Path(argv[0]) if argv else DEFAULT_OUTPUT
     machine = machine_info()
     with tempfile.TemporaryDirectory() as tmp:
@@ -325,7 +373,11 @@ def main(argv: list[str]) -> int:
                   file=sys.stderr)
             return 1
         results = parse_junit(junit.read_text())
-    write_report(out, results, machine, wall_time, returncode)
+        tutorials = run_tutorials(Path(tmp)) if with_tutorials else None
+    write_report(out, results, machine, wall_time, returncode, tutorials)
+    if tutorials is not None and not tutorials["reached endTime"].all():
+        print(f"{out}: a tutorial did not reach its endTime", file=sys.stderr)
+        return 1
     failed = [r.test_id for r in results if r.failed]
     print(f"{out}: {len(results)} tests, {len(bad_input_table(results))} bad inputs, "
           f"{len(failed)} failed, {wall_time:.1f} s")

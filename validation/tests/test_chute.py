@@ -22,7 +22,7 @@ def test_coarse_chute_balances_mass_and_momentum(tutorial) -> None:
 
     Measured (40 × 8 × 10, averaged over 3–4 s, 15 s wall): outflow −0.49 %, max
     |μ_stress − μ_momentum| 0.018 (mean 0.004); the tutorial's 100 × 16 × 16 mesh gives
-    0.009.
+    0.011.
     """
     case = tutorial("holyoakeChute38", nx=40, ny=8, nzIn=6, nzAir=4, endTime=4,
                     averageStart=3, writeInterval=4)
@@ -63,16 +63,12 @@ def test_chute_regime_classification() -> None:
 
 def test_chute_evaluation_refuses_an_unrun_case(tmp_path) -> None:
     """No time written after 0: a clear error naming the case, not an empty plot."""
-    import shutil
-
     import pytest
 
-    from conftest import TUTORIALS
+    from conftest import TUTORIALS, copy_case
     from granular_validation.foamio import FoamOutputError
 
-    case = tmp_path / "chute"
-    shutil.copytree(TUTORIALS / "holyoakeChute38", case)
-    (case / "0").mkdir(exist_ok=True)
+    case = copy_case(TUTORIALS / "holyoakeChute38", tmp_path / "chute")
     with pytest.raises(FoamOutputError, match="has the case run"):
         chute.evaluate(case)
 
@@ -81,7 +77,7 @@ def test_chute_restart_continues_run_and_averages(tutorial) -> None:
     """Stopped at 1 s and restarted to 2 s (startFrom latestTime) on 2 ranks, with the
     time averages running since 0.5 s: U, p_rgh and the averages UMean,
     alpha.grainsMean and wallShearStressMean are those of an uninterrupted 2-rank run,
-    bit for bit (the fields written in binary; ascii with 12 digits perturbs them at
+    bit for bit (the fields written in binary and read back with 17 digits; ascii with 12 digits perturbs them at
     1e-12, which the roll waves amplify to a different wave pattern within a second)."""
     from conftest import set_entry
 
@@ -113,7 +109,7 @@ def test_chute_restart_continues_run_and_averages(tutorial) -> None:
     for field in ("U", "p_rgh", "UMean", "alpha.grainsMean"):
         a = foamio.read_internal_field(full / "2" / field)
         b = foamio.read_internal_field(parts / "2" / field)
-        assert np.max(np.abs(a - b)) <= 1e-14 * np.max(np.abs(a)), field
+        assert np.array_equal(a, b), (field, np.max(np.abs(a - b)))
     a = foamio.read_patch_field(full / "2" / "wallShearStressMean", "base")
     b = foamio.read_patch_field(parts / "2" / "wallShearStressMean", "base")
-    assert np.max(np.abs(a - b)) <= 1e-14 * np.max(np.abs(a))
+    assert np.array_equal(a, b), np.max(np.abs(a - b))

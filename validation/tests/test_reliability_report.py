@@ -115,5 +115,35 @@ def test_main_writes_the_report_and_fails_with_a_failed_test(
 
     monkeypatch.setattr(reliability, "run_tests", fake_run)
     out = tmp_path / "RELIABILITY.md"
-    assert reliability.main([str(out)]) == 1
+    assert reliability.main(["--no-tutorials", str(out)]) == 1
     assert "| result | FAIL: 2 failed, pytest exit status 1 |" in out.read_text()
+    assert "Allrun on its defaults" not in out.read_text()
+
+
+def test_main_fails_when_a_tutorial_stops_early(tmp_path: Path,
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    """All tests pass, but one tutorial's Allrun stopped before its endTime: exit 1, and
+    the report's tutorial table says which."""
+    import pandas as pd
+
+    def fake_run(junit: Path) -> tuple[int, float]:
+        junit.write_text('<testsuites><testsuite><testcase classname="tests.test_steady" '
+                         'name="test_is_steady" time="0.1"/></testsuite></testsuites>')
+        return 0, 0.1
+
+    def fake_tutorials(scratch: Path) -> pd.DataFrame:
+        return pd.DataFrame([
+            {"tutorial": "good", "Allrun exit status": 0, "endTime [s]": 8.0,
+             "latest time written [s]": 8.0, "reached endTime": True, "wall time [s]": 1.0,
+             "last line": "ok"},
+            {"tutorial": "stopped", "Allrun exit status": 1, "endTime [s]": 5.0,
+             "latest time written [s]": 2.5, "reached endTime": False, "wall time [s]": 3.0,
+             "last line": "granularInterFoam failed"}])
+
+    monkeypatch.setattr(reliability, "run_tests", fake_run)
+    monkeypatch.setattr(reliability, "run_tutorials", fake_tutorials)
+    out = tmp_path / "RELIABILITY.md"
+    assert reliability.main([str(out)]) == 1
+    text = out.read_text()
+    assert "Allrun on its defaults: 1 of 2 reached their endTime" in text
+    assert "| stopped | 1 |" in text

@@ -39,7 +39,7 @@ def test_tall_column_collapse(tutorial) -> None:
     assert low > -1e-6 and high < 1 + 1e-6, (low, high)
     free_fall = math.sqrt(2 * 9.81 * a * w0)
     assert 0.3 * free_fall < history["maxMagU"].max() < free_fall, history["maxMagU"].max()
-    assert history["maxMagU"].to_numpy()[-1] < 0.02 * free_fall          # at rest
+    assert history["maxMagU"].to_numpy()[-1] < 0.005 * free_fall         # at rest
     # Run-out: the farthest bottom cell holding at least a cell's worth of grains
     run(["postProcess", "-func", "writeCellCentres", "-time", "0.6"], cwd=case)
     C = foamio.read_internal_field(case / "0.6" / "C")
@@ -53,7 +53,7 @@ def test_tall_column_collapse(tutorial) -> None:
 
 def test_abrupt_slope_changes(tutorial) -> None:
     """The steady layer at 25° tilted at once to 28° (restart with the new angle) reaches
-    the new Bagnold profile, 3 times faster; dropped at once to 19°, below atan μs =
+    the new Bagnold profile, 2.8 times faster; dropped at once to 19°, below atan μs =
     20.9°, it stops and creeps at the cap's Newtonian rate. maxCo 0.5, no blow-up.
 
     Measured: at 28° L2 2.1e-4 (1.6e-4 at 25°), u(h) 1.134 m/s against 1.137; at 19° the
@@ -67,7 +67,7 @@ def test_abrupt_slope_changes(tutorial) -> None:
     run(["granularInterFoam"], cwd=case)
     steep, _ = inclined_plane.evaluate(case, "32")
     assert steep.u_l2 < 2e-3, steep
-    assert steep.u_surface > 1.5 * inclined_plane.evaluate(case, "8")[0].u_surface
+    assert steep.u_surface > 2.5 * inclined_plane.evaluate(case, "8")[0].u_surface
 
     set_entry(case, "system/caseSettings", "theta", "19")
     set_entry(case, "system/caseSettings", "endTime", "40")
@@ -78,5 +78,5 @@ def test_abrupt_slope_changes(tutorial) -> None:
         float(s["etaMax"]), float(s["rhoAir"]))
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
     late = history["maxMagU"].to_numpy()
-    assert abs(late[-1] - creep) < 1e-3 * creep, (late[-1], creep)
+    assert abs(late[-1] - creep) < 1e-4 * creep, (late[-1], creep)
     assert late[-1] < 0.05 * steep.u_surface
