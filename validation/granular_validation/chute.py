@@ -38,7 +38,8 @@ the base):
   pGrain, μ_momentum by the weight m g cosθ);
 - the granular mass fluxes through the inlet and the outlet over the averaging
   window (or the last quarter of the run), and their balance (steady state:
-  outflow = inflow).
+  outflow = inflow); and the conservation of the granular volume over the whole run,
+  (V_end − V_first + ∫ outflow dt)/V_first (:func:`volume_balance`).
 
 Writes ``<case>/validation/chute.png`` (Fig. 23 style: (a) surface velocities along
 the chute, (b) μ along the chute, (c) surface velocity across the width, (d) depth),
@@ -133,6 +134,7 @@ class ChuteResult:
     mass_out: float
     flux_imbalance: float     # outflow/inflow - 1
     volume_change: float      # relative change of the granular volume over the window
+    volume_balance: float     # (V_end - V_first + sum of the later steps' outflow dt)/V_first
     mu_max_difference: float  # max |mu_stress - mu_momentum| in the interior
     mu_mean_difference: float
     u_surface_outlet: float   # centreline surface velocity at the last slice
@@ -191,9 +193,27 @@ def mass_fluxes(case: Path, prm: ChuteParameters, end: float | None = None
     td, vol = diag["Time"].to_numpy(), diag["volume"].to_numpy()
     vwin = vol[(td >= start) & (td <= stop * (1 + 1e-12))]
     volume_change = float((vwin[-1] - vwin[0]) / vwin[0])
+    if len(td) != len(t) or not np.allclose(td, t, rtol=1e-12, atol=0):
+        raise foamio.FoamOutputError(f"{case}: granularDiagnostics.dat and patchFluxes.dat "
+                                     "have different time steps")
     history = pd.DataFrame({"time": t, "inflow": -prm.rho_bulk * fluxes["inlet"].to_numpy(),
                             "outflow": prm.rho_bulk * fluxes["outlet"].to_numpy()})
     return mass_in, mass_out, volume_change, (float(start), float(stop)), history
+
+
+def volume_balance(case: Path) -> float:
+    """Conservation of the granular volume of an open domain over the whole run:
+    (V_end − V_first + Σ outflow·dt of the later steps)/V_first, with the per-step
+    volumes (granularDiagnostics.dat) and patch fluxes (patchFluxes.dat, positive out)."""
+    fluxes = foamio.read_time_series(case, "granularDiagnostics", "patchFluxes.dat")
+    diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    t, vol = fluxes["Time"].to_numpy(), diag["volume"].to_numpy()
+    if len(t) != len(vol) or len(t) < 2:
+        raise foamio.FoamOutputError(f"{case}: granularDiagnostics.dat and patchFluxes.dat "
+                                     "have different time steps")
+    net = fluxes.drop(columns="Time").sum(axis=1).to_numpy()
+    outflow = float(np.sum(net[1:] * np.diff(t)))
+    return (vol[-1] - vol[0] + outflow) / vol[0]
 
 
 def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, dict[str, pd.DataFrame]]:
@@ -286,6 +306,7 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, di
     result = ChuteResult(
         time=float(t), window=window, averaged=averaged, mass_in=mass_in, mass_out=mass_out,
         flux_imbalance=mass_out / mass_in - 1, volume_change=volume_change,
+        volume_balance=volume_balance(case),
         mu_max_difference=float(difference.max()), mu_mean_difference=float(difference.mean()),
         u_surface_outlet=float(u_s[-1]), depth_outlet=float(centreline(depth)[-1]),
     )
@@ -337,6 +358,7 @@ def write_outputs(case: Path, result: ChuteResult, tables: dict[str, pd.DataFram
         "time-averaged fields": result.averaged, "inflow [kg/s]": result.mass_in,
         "outflow [kg/s]": result.mass_out, "outflow/inflow - 1": result.flux_imbalance,
         "granular volume change over the window": result.volume_change,
+        "volume balance error, whole run": result.volume_balance,
         "max |mu_stress - mu_momentum| (interior)": result.mu_max_difference,
         "mean |mu_stress - mu_momentum| (interior)": result.mu_mean_difference,
         "surface velocity at the outlet [m/s]": result.u_surface_outlet,
@@ -380,7 +402,8 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_plot:
         print(f"plot: {write_outputs(args.case, result, tables)}")
     print(f"t {result.time:g} s ({'averaged from ' + format(result.window[0], 'g') + ' s' if result.averaged else 'not averaged'}): inflow {result.mass_in:.4g} kg/s, outflow "
-          f"{result.mass_out:.4g} kg/s ({result.flux_imbalance:+.2%}); |mu_stress - "
+          f"{result.mass_out:.4g} kg/s ({result.flux_imbalance:+.2%}), volume balance "
+          f"{result.volume_balance:.1e}; |mu_stress - "
           f"mu_momentum| max {result.mu_max_difference:.4f}, mean "
           f"{result.mu_mean_difference:.4f} (interior); at the outlet u_s "
           f"{result.u_surface_outlet:.3f} m/s, depth {result.depth_outlet * 1e3:.2f} mm")

@@ -295,6 +295,36 @@ def _end_time_reached(case: Path) -> tuple[float, float]:
     return latest, end
 
 
+def conservation(case: Path) -> dict[str, float]:
+    """Granular volume error over a run (closed domain: the largest |V/V0 - 1|; with open
+    patches carrying grains: the volume balance with the fluxes, chute.volume_balance)
+    and the extreme phase fractions of the log."""
+    import re
+
+    from . import chute, foamio
+
+    out = {"volume error": float("nan"), "min alpha": float("nan"), "max alpha": float("nan")}
+    try:
+        diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+        try:
+            fluxes = foamio.read_time_series(case, "granularDiagnostics", "patchFluxes.dat")
+            is_open = bool((fluxes.drop(columns="Time").abs().to_numpy() > 0).any())
+        except foamio.FoamOutputError:
+            is_open = False
+        volume = diag["volume"].to_numpy()
+        out["volume error"] = chute.volume_balance(case) if is_open \
+            else float(abs(volume / volume[0] - 1).max())
+    except foamio.FoamOutputError:
+        pass
+    logs = sorted(case.glob("log.granularInterFoam*"))
+    text = "".join(p.read_text(errors="replace") for p in logs)
+    lows = [float(x) for x in re.findall(r"Min\(alpha\.\w+\) = (\S+)", text)]
+    highs = [float(x) for x in re.findall(r"Max\(alpha\.\w+\) = (\S+)", text)]
+    if lows and highs:
+        out["min alpha"], out["max alpha"] = min(lows), max(highs)
+    return out
+
+
 def run_tutorials(scratch: Path) -> pd.DataFrame:
     """Every tutorial's Allrun on its defaults, in a copy under ``scratch``."""
     from .study import RUN_OUTPUTS
@@ -311,7 +341,8 @@ def run_tutorials(scratch: Path) -> pd.DataFrame:
         rows.append({"tutorial": tutorial.name, "Allrun exit status": proc.returncode,
                      "endTime [s]": end, "latest time written [s]": latest,
                      "reached endTime": proc.returncode == 0 and abs(latest - end) < 1e-6 * end,
-                     "wall time [s]": wall, "last line": lines[-1][:160] if lines else ""})
+                     "wall time [s]": wall, **conservation(case),
+                     "last line": lines[-1][:160] if lines else ""})
     return pd.DataFrame(rows)
 
 
@@ -354,7 +385,11 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
         tables.append((f"Every tutorial's Allrun on its defaults: {n_ok} of {len(tutorials)} "
                        "reached their endTime", tutorials))
         notes.append("Tutorials: each `./Allrun` runs in a scratch copy of the tutorial "
-                     "(mesh, run, its validation); the last line is its summary.")
+                     "(mesh, run, its validation); the last line is its summary. Volume "
+                     "error: the largest |V/V0 − 1| of the granular volume over the run, or, "
+                     "where grains flow in and out (the chute), V_end − V_first + ∫ outflow "
+                     "dt relative to V_first. Min/max alpha: over every MULES solution "
+                     "the log reports.")
     return report.write_markdown_report(
         path, "granularInterFoam: reliability", tables=tables,
         notes=notes, float_format="{:.2f}")

@@ -32,6 +32,7 @@ def test_coarse_chute_balances_mass_and_momentum(tutorial) -> None:
     assert result.averaged and result.window[0] == 3, result
     assert abs(result.mass_in / 17.8 - 1) < 1e-6, result           # the inlet carries q
     assert abs(result.flux_imbalance) < 0.02, result               # steady: out = in
+    assert abs(result.volume_balance) < 1e-7, result               # grains conserved
     assert result.mu_max_difference < 0.03, result
     interior = along["interior"].to_numpy()
     mu_stress = along["mu_stress"].to_numpy()[interior]
