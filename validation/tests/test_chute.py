@@ -20,15 +20,19 @@ def test_coarse_chute_balances_mass_and_momentum(tutorial) -> None:
     the effective friction from the wall stresses matches the momentum balance
     tanθ − Du/Dt/(g cosθ) along the chute's interior (within 0.03).
 
-    Measured (40 × 8 × 10, averaged over 3–4 s, 15 s wall): outflow −0.49 %, max
-    |μ_stress − μ_momentum| 0.018 (mean 0.004); the tutorial's 100 × 16 × 16 mesh gives
-    0.011.
+    Measured (40 × 8 × 10, averaged over 3–4 s, 15 s wall): outflow −0.45 %, max
+    |μ_stress − μ_momentum| 0.019 (mean 0.004), the tutorial's 100 × 16 × 16 mesh 0.011;
+    granular volume balance over the run −1.2e-8; α in [−4e-18, 1 + 1.7e-6] (1.003 in the
+    first steps before the outlet's initial value was the inflow velocity).
     """
     case = tutorial("holyoakeChute38", nx=40, ny=8, nzIn=6, nzAir=4, endTime=4,
                     averageStart=3, writeInterval=4)
-    run(["granularInterFoam"], cwd=case)
+    log = run(["granularInterFoam"], cwd=case).stdout
     result, tables = chute.evaluate(case)
     along = tables["along"]
+    alpha_min = min(float(a) for a in re.findall(r"Min\(alpha\.grains\) = (\S+)", log))
+    alpha_max = max(float(a) for a in re.findall(r"Max\(alpha\.grains\) = (\S+)", log))
+    assert -1e-5 < alpha_min and alpha_max < 1 + 1e-5, (alpha_min, alpha_max)
     assert result.averaged and result.window[0] == 3, result
     assert abs(result.mass_in / 17.8 - 1) < 1e-6, result           # the inlet carries q
     assert abs(result.flux_imbalance) < 0.02, result               # steady: out = in
