@@ -303,7 +303,8 @@ def conservation(case: Path) -> dict[str, float]:
 
     from . import chute, foamio
 
-    out = {"volume error": float("nan"), "min alpha": float("nan"), "max alpha": float("nan")}
+    out = {"volume error": float("nan"), "min alpha": float("nan"),
+           "max alpha - 1": float("nan")}
     try:
         diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
         try:
@@ -321,7 +322,7 @@ def conservation(case: Path) -> dict[str, float]:
     lows = [float(x) for x in re.findall(r"Min\(alpha\.\w+\) = (\S+)", text)]
     highs = [float(x) for x in re.findall(r"Max\(alpha\.\w+\) = (\S+)", text)]
     if lows and highs:
-        out["min alpha"], out["max alpha"] = min(lows), max(highs)
+        out["min alpha"], out["max alpha - 1"] = min(lows), max(highs) - 1
     return out
 
 
@@ -382,6 +383,10 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
                duration_table(results))]
     if tutorials is not None:
         n_ok = int(tutorials["reached endTime"].sum())
+        tutorials = tutorials.copy()
+        for column in ("volume error", "min alpha", "max alpha - 1"):
+            if column in tutorials:   # small numbers: the table's fixed format would hide them
+                tutorials[column] = [f"{v:.1e}" for v in tutorials[column]]
         tables.append((f"Every tutorial's Allrun on its defaults: {n_ok} of {len(tutorials)} "
                        "reached their endTime", tutorials))
         notes.append("Tutorials: each `./Allrun` runs in a scratch copy of the tutorial "

@@ -135,6 +135,7 @@ def test_main_fails_when_a_tutorial_stops_early(tmp_path: Path,
         return pd.DataFrame([
             {"tutorial": "good", "Allrun exit status": 0, "endTime [s]": 8.0,
              "latest time written [s]": 8.0, "reached endTime": True, "wall time [s]": 1.0,
+             "volume error": 2.2e-9, "min alpha": -4e-18, "max alpha - 1": 1.2e-6,
              "last line": "ok"},
             {"tutorial": "stopped", "Allrun exit status": 1, "endTime [s]": 5.0,
              "latest time written [s]": 2.5, "reached endTime": False, "wall time [s]": 3.0,
@@ -147,3 +148,4 @@ def test_main_fails_when_a_tutorial_stops_early(tmp_path: Path,
     text = out.read_text()
     assert "Allrun on its defaults: 1 of 2 reached their endTime" in text
     assert "| stopped | 1 |" in text
+    assert "| 2.2e-09 | -4.0e-18 | 1.2e-06 |" in text     # small numbers kept
