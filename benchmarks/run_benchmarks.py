@@ -50,6 +50,8 @@ class Variant:
     settings: dict[str, str]
     transport: dict[str, str] = field(default_factory=dict)
     ranks: int = 1
+    #: (file, entry, value) edits of other case files, after setFields
+    edits: tuple[tuple[str, str, str], ...] = ()
 
 
 def _foam_set(case: Path, file: str, entry: str, value: str) -> None:
@@ -68,6 +70,8 @@ def _prepare(v: Variant, steps: int, dt: float, tag: str) -> Path:
     _foam_set(case, "system/controlDict", "functions", "{}")
     for entry, value in v.transport.items():
         _foam_set(case, "constant/transportProperties", entry, value)
+    for file, entry, value in v.edits:
+        _foam_set(case, file, entry, value)
     if v.ranks > 1:
         subprocess.run(["decomposePar", "-force"], cwd=case, check=True, capture_output=True)
     return case
@@ -115,6 +119,11 @@ CHUTE_MESHES = {"default": (100, 16, 10, 6), "fine": (200, 32, 20, 12)}
 CHUTE_WINDOW = 0.1
 
 
+#: Stock interFoam cannot run the Coulomb walls (they read the solver's registered mu):
+#: for the comparison both solvers get no-slip side walls
+NO_SLIP_WALLS = (("0/U", "boundaryField.sideWalls", "{ type noSlip; }"),)
+
+
 def chute_variants() -> list[Variant]:
     out = []
     for mesh, (nx, ny, nz_in, nz_air) in CHUTE_MESHES.items():
@@ -122,6 +131,14 @@ def chute_variants() -> list[Variant]:
         for ranks in (1, 2):
             out.append(Variant(f"chute-{mesh}-{ranks}rank{'s' if ranks > 1 else ''}",
                                "holyoakeChute38", "granularInterFoam", settings, ranks=ranks))
+    fine = dict(zip(("nx", "ny", "nzIn", "nzAir"), map(str, CHUTE_MESHES["fine"])))
+    newtonian = {"grains.transportModel": "Newtonian", "grains.nu": "1e-4"}
+    out += [
+        Variant("chute-fine-noSlipWalls-interFoam-Newtonian", "holyoakeChute38", "interFoam",
+                fine, newtonian, edits=NO_SLIP_WALLS),
+        Variant("chute-fine-noSlipWalls-granularInterFoam", "holyoakeChute38",
+                "granularInterFoam", fine, edits=NO_SLIP_WALLS),
+    ]
     return out
 
 
@@ -152,15 +169,18 @@ def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFra
                 memory[v.name] = max(memory.get(v.name, 0.0), rss)
             shutil.rmtree(case)
     rows = []
+    stock = statistics.median(times["chute-fine-noSlipWalls-interFoam-Newtonian"])
     for v in vs:
         per_step = statistics.median(times[v.name])
-        serial = statistics.median(times[v.name.replace("2ranks", "1rank")])
+        serial = statistics.median(times.get(v.name.replace("2ranks", "1rank"), [per_step]))
         rows.append({
             "variant": v.name, "ranks": v.ranks, "cells": cells[v.name],
             "fixed dt [s]": dt[v.name.split("-")[1]], "median s/step": per_step,
             "min s/step": min(times[v.name]), "max s/step": max(times[v.name]),
             "speed-up vs 1 rank": serial / per_step if v.ranks > 1 else float("nan"),
             "efficiency": serial / per_step / v.ranks if v.ranks > 1 else float("nan"),
+            "ratio to stock interFoam (no-slip walls)": per_step / stock
+            if "noSlipWalls" in v.name else float("nan"),
             "peak RSS [MiB]": memory.get(v.name, float("nan")),
             "RSS per million cells [MiB]": memory[v.name] / cells[v.name] * 1e6
             if v.name in memory else float("nan"),
@@ -169,7 +189,7 @@ def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFra
 
     rows = []
     for v in vs:
-        if v.ranks != 2:
+        if v.ranks != 2 or "noSlipWalls" in v.name:
             continue
         case = WORK / f"{v.name}-adaptive"
         if case.exists():
@@ -356,6 +376,10 @@ def main(argv: list[str]) -> int:
                "Times are the solver's ExecutionTime: the CPU time of the (master) process. "
                "Serial runs do not wait; Open MPI's ranks busy-poll while they wait, so it is "
                "the wall time there too (ClockTime, in whole seconds, agrees).",
+               "3D chute against stock interFoam: both with no-slip side walls (the Coulomb "
+               "walls need the solver's registered mu), stock interFoam's grains Newtonian "
+               "(nu 1e-4 m2/s), its PISO corrector; granularInterFoam with its tutorial "
+               "settings (mu(I), face viscosity, SIMPLEC).",
                "3D chute: hierarchical decomposition (2 1 1), cut across the chute's length; "
                "the wall time per simulated second of the whole tutorial run is in its README.",
                "Regenerate: benchmarks/run (options --repeats, --steps, --cells, --dt, "
