@@ -135,23 +135,18 @@ def check_settings(case: str | os.PathLike[str],
     """
     path = Path(case) / "system" / "caseSettings"
     settings = read_case_settings(case)
-    for key, (low, high, integer) in ranges.items():
+    checks = [(key, low, high, integer, False) for key, (low, high, integer) in ranges.items()]
+    checks += [(key, 0.0, float("inf"), False, True) for key in non_negative]
+    for key, low, high, integer, closed_low in checks:
         if key not in settings:
             raise CaseSettingsError(f"{path}: keyword '{key}' is missing")
         value = settings[key]
-        if not isinstance(value, float) or not low < value < high \
-                or (integer and value != int(value)):
+        above_low = isinstance(value, float) and (low <= value if closed_low else low < value)
+        if not above_low or not value < high or (integer and value != int(value)):
             kind = "an integer" if integer else "a number"
             raise CaseSettingsError(f"{path}: keyword '{key}' must be {kind} in "
-                                    f"({low:g}, {high:g}), got {value}")
-    for key in non_negative:
-        if key not in settings:
-            raise CaseSettingsError(f"{path}: keyword '{key}' is missing")
-        value = settings[key]
-        if not isinstance(value, float) or not 0 <= value < float("inf"):
-            raise CaseSettingsError(f"{path}: keyword '{key}' must be a number in "
-                                    f"[0, inf), got {value}")
-
+                                    f"{'[' if closed_low else '('}{low:g}, {high:g}), "
+                                    f"got {value}")
 
 if __name__ == "__main__":
     import sys

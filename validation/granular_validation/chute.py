@@ -161,56 +161,54 @@ def _ensure_geometry(case: Path, time: str) -> None:
                                      f"{proc.stdout[-800:]}{proc.stderr[-800:]}")
 
 
-def _gradient(f: np.ndarray, dx: float) -> np.ndarray:
-    return np.gradient(f, dx)
+def read_histories(case: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The per-step patch fluxes (patchFluxes.dat) and granular diagnostics
+    (granularDiagnostics.dat) of a run, checked to hold the same steps."""
+    fluxes = foamio.read_time_series(case, "granularDiagnostics", "patchFluxes.dat")
+    diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    t, td = fluxes["Time"].to_numpy(), diag["Time"].to_numpy()
+    if len(t) < 2:
+        raise foamio.FoamOutputError(f"{case}: fewer than two steps in patchFluxes.dat")
+    if len(td) != len(t) or not np.allclose(td, t, rtol=1e-12, atol=0):
+        raise foamio.FoamOutputError(f"{case}: granularDiagnostics.dat and patchFluxes.dat "
+                                     "have different time steps")
+    return fluxes, diag
 
 
-def mass_fluxes(case: Path, prm: ChuteParameters, end: float | None = None
+def mass_fluxes(fluxes: pd.DataFrame, diag: pd.DataFrame, prm: ChuteParameters,
+                end: float | None = None
                 ) -> tuple[float, float, float, tuple[float, float], pd.DataFrame]:
     """Inflow and outflow granular mass fluxes [kg/s] averaged from averageStart (or
     over the last FLUX_WINDOW of the run) to ``end`` (default: the last step), the
     relative change of the granular volume over that window, the window, and the whole
-    history (time, inlet, outlet in kg/s)."""
-    fluxes = foamio.read_time_series(case, "granularDiagnostics", "patchFluxes.dat")
-    diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    history (time, inlet, outlet in kg/s). ``fluxes``, ``diag``: read_histories."""
     for name in ("inlet", "outlet"):
         if name not in fluxes.columns:
-            raise foamio.FoamOutputError(f"{case}: patchFluxes.dat has no '{name}' column")
+            raise foamio.FoamOutputError(f"patchFluxes.dat has no '{name}' column")
     t = fluxes["Time"].to_numpy()
-    if len(t) < 2:
-        raise foamio.FoamOutputError(f"{case}: fewer than two steps in patchFluxes.dat")
     stop = t[-1] if end is None else end
     start = prm.average_start if prm.average_start is not None \
         else stop - FLUX_WINDOW * (stop - t[0])
     window = (t >= start) & (t <= stop * (1 + 1e-12))
     if window.sum() < 2:
-        raise foamio.FoamOutputError(f"{case}: too few time steps in {start:g}–{stop:g} s in "
+        raise foamio.FoamOutputError(f"too few time steps in {start:g}–{stop:g} s in "
                                      f"patchFluxes.dat (has the run reached averageStart?)")
     # Each flux belongs to its step (t[n-1], t[n]]: weighted by the step length
     w = np.diff(t, prepend=t[0] - (t[1] - t[0]))[window]
     mass_in = -prm.rho_bulk * float(np.average(fluxes["inlet"].to_numpy()[window], weights=w))
     mass_out = prm.rho_bulk * float(np.average(fluxes["outlet"].to_numpy()[window], weights=w))
-    td, vol = diag["Time"].to_numpy(), diag["volume"].to_numpy()
-    vwin = vol[(td >= start) & (td <= stop * (1 + 1e-12))]
+    vwin = diag["volume"].to_numpy()[window]
     volume_change = float((vwin[-1] - vwin[0]) / vwin[0])
-    if len(td) != len(t) or not np.allclose(td, t, rtol=1e-12, atol=0):
-        raise foamio.FoamOutputError(f"{case}: granularDiagnostics.dat and patchFluxes.dat "
-                                     "have different time steps")
     history = pd.DataFrame({"time": t, "inflow": -prm.rho_bulk * fluxes["inlet"].to_numpy(),
                             "outflow": prm.rho_bulk * fluxes["outlet"].to_numpy()})
     return mass_in, mass_out, volume_change, (float(start), float(stop)), history
 
 
-def volume_balance(case: Path) -> float:
+def volume_balance(fluxes: pd.DataFrame, diag: pd.DataFrame) -> float:
     """Conservation of the granular volume of an open domain over the whole run:
     (V_end − V_first + Σ outflow·dt of the later steps)/V_first, with the per-step
-    volumes (granularDiagnostics.dat) and patch fluxes (patchFluxes.dat, positive out)."""
-    fluxes = foamio.read_time_series(case, "granularDiagnostics", "patchFluxes.dat")
-    diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
+    volumes and patch fluxes (positive out) of read_histories."""
     t, vol = fluxes["Time"].to_numpy(), diag["volume"].to_numpy()
-    if len(t) != len(vol) or len(t) < 2:
-        raise foamio.FoamOutputError(f"{case}: granularDiagnostics.dat and patchFluxes.dat "
-                                     "have different time steps")
     net = fluxes.drop(columns="Time").sum(axis=1).to_numpy()
     outflow = float(np.sum(net[1:] * np.diff(t)))
     return (vol[-1] - vol[0] + outflow) / vol[0]
@@ -248,7 +246,7 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, di
     momentum_flux = np.bincount(ix, prm.rho_bulk * alpha * u2 * V, nx) / prm.dx
     if (mass <= 0).any():
         raise foamio.FoamOutputError(f"{d}: a slice of the chute holds no grains")
-    acceleration = _gradient(momentum_flux, prm.dx) / mass
+    acceleration = np.gradient(momentum_flux, prm.dx) / mass
     mu_momentum = tan - acceleration / (prm.g * cos)
 
     # Columns: depth h = ∫ α dz and the surface velocity, u half a cell below z = h
@@ -275,7 +273,7 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, di
         return f[:, centre].mean(axis=1)
 
     u_s = centreline(u_surface)
-    mu_surface = tan - u_s * _gradient(u_s, prm.dx) / (prm.g * cos)
+    mu_surface = tan - u_s * np.gradient(u_s, prm.dx) / (prm.g * cos)
 
     # Stresses on the base and the side walls, summed over each slice
     cf_base = foamio.read_patch_field(d / "C", "base")
@@ -301,12 +299,13 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, di
 
     interior = (x > INTERIOR[0] * prm.L) & (x < (1 - INTERIOR[1]) * prm.L)
     difference = np.abs(mu_stress - mu_momentum)[interior]
-    mass_in, mass_out, volume_change, window, history = mass_fluxes(case, prm, float(t))
+    fluxes, diag = read_histories(case)
+    mass_in, mass_out, volume_change, window, history = mass_fluxes(fluxes, diag, prm, float(t))
 
     result = ChuteResult(
         time=float(t), window=window, averaged=averaged, mass_in=mass_in, mass_out=mass_out,
         flux_imbalance=mass_out / mass_in - 1, volume_change=volume_change,
-        volume_balance=volume_balance(case),
+        volume_balance=volume_balance(fluxes, diag),
         mu_max_difference=float(difference.max()), mu_mean_difference=float(difference.mean()),
         u_surface_outlet=float(u_s[-1]), depth_outlet=float(centreline(depth)[-1]),
     )

@@ -39,6 +39,7 @@ import pandas as pd
 __all__ = [
     "FoamOutputError", "time_dirs", "latest_time", "read_sets", "read_all_sets",
     "read_dat", "read_time_series", "read_internal_field", "read_patch_field",
+    "alpha_extremes",
 ]
 
 PathLike = str | os.PathLike[str]
@@ -555,3 +556,14 @@ def read_patch_field(path: PathLike, patch: str, size: int | None = None) -> np.
     if not np.all(np.isfinite(values)):
         raise FoamOutputError(f"{path}: patch '{patch}': non-finite values")
     return values
+
+
+def alpha_extremes(log: str) -> tuple[float, float]:
+    """The smallest and largest phase fraction a solver log reports (every
+    ``Min(alpha.<phase>) = ... Max(alpha.<phase>) = ...`` line of MULES); raises when
+    there is none."""
+    lows = [float(x) for x in re.findall(r"Min\(alpha\.\w+\) = (\S+)", log)]
+    highs = [float(x) for x in re.findall(r"Max\(alpha\.\w+\) = (\S+)", log)]
+    if not lows or not highs:
+        raise FoamOutputError("the log reports no phase-fraction bounds")
+    return min(lows), max(highs)

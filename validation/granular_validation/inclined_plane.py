@@ -53,6 +53,16 @@ def bagnold_reference(settings: dict[str, float | str]) -> tuple[float, dict[str
     return I_theta, params
 
 
+def cap_creep(settings: dict[str, float | str]) -> float:
+    """Surface velocity of a layer below atan(mus) held only by the viscosity cap, for a
+    case's caseSettings (theta, h, rhoS, phi, g0, etaMax, rhoAir):
+    analytic.cap_creep_surface_velocity."""
+    return analytic.cap_creep_surface_velocity(
+        math.radians(float(settings["theta"])), float(settings["h"]), float(settings["rhoS"]),
+        float(settings["phi"]), float(settings["g0"]), float(settings["etaMax"]),
+        float(settings.get("rhoAir", 0.0)))
+
+
 def evaluate(case: str | Path, time: str | None = None) -> tuple[InclinedPlaneResult, pd.DataFrame]:
     """Compare the profile of ``case`` at ``time`` (latest by default) with Bagnold."""
     case = Path(case)

@@ -299,30 +299,28 @@ def conservation(case: Path) -> dict[str, float]:
     """Granular volume error over a run (closed domain: the largest |V/V0 - 1|; with open
     patches carrying grains: the volume balance with the fluxes, chute.volume_balance)
     and the extreme phase fractions of the log."""
-    import re
-
     from . import chute, foamio
 
     out = {"volume error": float("nan"), "min alpha": float("nan"),
            "max alpha - 1": float("nan")}
     try:
-        diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
         try:
-            fluxes = foamio.read_time_series(case, "granularDiagnostics", "patchFluxes.dat")
+            fluxes, diag = chute.read_histories(case)
             is_open = bool((fluxes.drop(columns="Time").abs().to_numpy() > 0).any())
-        except foamio.FoamOutputError:
-            is_open = False
+        except foamio.FoamOutputError:   # a closed domain writes no patchFluxes.dat
+            diag, is_open = foamio.read_time_series(case, "granularDiagnostics",
+                                                    "granularDiagnostics.dat"), False
         volume = diag["volume"].to_numpy()
-        out["volume error"] = chute.volume_balance(case) if is_open \
+        out["volume error"] = chute.volume_balance(fluxes, diag) if is_open \
             else float(abs(volume / volume[0] - 1).max())
     except foamio.FoamOutputError:
         pass
     logs = sorted(case.glob("log.granularInterFoam*"))
-    text = "".join(p.read_text(errors="replace") for p in logs)
-    lows = [float(x) for x in re.findall(r"Min\(alpha\.\w+\) = (\S+)", text)]
-    highs = [float(x) for x in re.findall(r"Max\(alpha\.\w+\) = (\S+)", text)]
-    if lows and highs:
-        out["min alpha"], out["max alpha - 1"] = min(lows), max(highs) - 1
+    try:
+        low, high = foamio.alpha_extremes("".join(p.read_text(errors="replace") for p in logs))
+        out["min alpha"], out["max alpha - 1"] = low, high - 1
+    except foamio.FoamOutputError:
+        pass
     return out
 
 

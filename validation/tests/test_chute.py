@@ -30,8 +30,7 @@ def test_coarse_chute_balances_mass_and_momentum(tutorial) -> None:
     log = run(["granularInterFoam"], cwd=case).stdout
     result, tables = chute.evaluate(case)
     along = tables["along"]
-    alpha_min = min(float(a) for a in re.findall(r"Min\(alpha\.grains\) = (\S+)", log))
-    alpha_max = max(float(a) for a in re.findall(r"Max\(alpha\.grains\) = (\S+)", log))
+    alpha_min, alpha_max = foamio.alpha_extremes(log)
     assert -1e-5 < alpha_min and alpha_max < 1 + 1e-5, (alpha_min, alpha_max)
     assert result.averaged and result.window[0] == 3, result
     assert abs(result.mass_in / 17.8 - 1) < 1e-6, result           # the inlet carries q

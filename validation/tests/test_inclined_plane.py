@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import run
-from granular_validation import analytic, foamio, inclined_plane
+from granular_validation import foamio, inclined_plane
 
 COARSE = dict(nz=16, nzAir=4, endTime=6, writeInterval=6)
 
@@ -56,18 +56,13 @@ def test_static_layer_with_cells_along_the_slope(tutorial) -> None:
     (2 etaMax) within 1 % (measured 2.4644e-7 m/s for 2.4644e-7, 49 steps to 1 s). With
     the earlier SIMPLEC clip it crept at 4 cm/s after 1 s.
     """
-    import math
-
     from granular_validation.caseinfo import read_case_settings
 
     case = tutorial("inclinedPlane", nz=16, nzAir=4, nx=3, L=0.01875, theta=20, etaMax=1e6,
                     endTime=1, writeInterval=1)
     run(["granularInterFoam"], cwd=case)
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
-    s = read_case_settings(case)
-    creep = analytic.cap_creep_surface_velocity(
-        math.radians(20), float(s["h"]), float(s["rhoS"]), float(s["phi"]), float(s["g0"]),
-        1e6, float(s["rhoAir"]))
+    creep = inclined_plane.cap_creep(read_case_settings(case))
     assert abs(history["maxMagU"].to_numpy()[-1] - creep) < 1e-2 * creep
 
 
@@ -102,18 +97,13 @@ def test_arrested_below_mus(tutorial) -> None:
     u(h) = (phi rhoS - rhoAir) g sin(theta) h^2 / (2 etaMax) = 2.46e-7 m/s: max |U|
     decays below 1e-6 m/s and equals that to 1 % (measured 2.4644e-7).
     """
-    import math
-
     from granular_validation.caseinfo import read_case_settings
 
     case = tutorial("inclinedPlane", nz=16, nzAir=4, theta=20, etaMax=1e6, endTime=3,
                     writeInterval=3)
     run(["granularInterFoam"], cwd=case)
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
-    s = read_case_settings(case)
-    creep = analytic.cap_creep_surface_velocity(
-        math.radians(20), float(s["h"]), float(s["rhoS"]), float(s["phi"]), float(s["g0"]),
-        1e6, float(s["rhoAir"]))
+    creep = inclined_plane.cap_creep(read_case_settings(case))
     late = history["maxMagU"].to_numpy()[history["Time"].to_numpy() > 1.0]
     assert np.all(late < 1e-6)
     assert abs(late[-1] - creep) < 1e-2 * creep, (late[-1], creep)

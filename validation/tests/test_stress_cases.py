@@ -3,19 +3,12 @@
 from __future__ import annotations
 
 import math
-import re
 
 import numpy as np
 
 from conftest import run, set_entry
-from granular_validation import analytic, foamio, inclined_plane
+from granular_validation import foamio, inclined_plane
 from granular_validation.caseinfo import read_case_settings
-
-
-def _alpha_bounds(log: str) -> tuple[float, float]:
-    lows = [float(x) for x in re.findall(r"Min\(alpha\.grains\) = (\S+)", log)]
-    highs = [float(x) for x in re.findall(r"Max\(alpha\.grains\) = (\S+)", log)]
-    return min(lows), max(highs)
 
 
 def test_tall_column_collapse(tutorial) -> None:
@@ -35,7 +28,7 @@ def test_tall_column_collapse(tutorial) -> None:
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
     volume = history["volume"].to_numpy()
     assert np.max(np.abs(volume / volume[0] - 1)) < 1e-7, np.max(np.abs(volume / volume[0] - 1))
-    low, high = _alpha_bounds(proc.stdout)
+    low, high = foamio.alpha_extremes(proc.stdout)
     assert low > -1e-6 and high < 1 + 1e-6, (low, high)
     free_fall = math.sqrt(2 * 9.81 * a * w0)
     assert 0.3 * free_fall < history["maxMagU"].max() < free_fall, history["maxMagU"].max()
@@ -72,10 +65,7 @@ def test_abrupt_slope_changes(tutorial) -> None:
     set_entry(case, "system/caseSettings", "theta", "19")
     set_entry(case, "system/caseSettings", "endTime", "40")
     run(["granularInterFoam"], cwd=case)
-    s = read_case_settings(case)
-    creep = analytic.cap_creep_surface_velocity(
-        math.radians(19), float(s["h"]), float(s["rhoS"]), float(s["phi"]), float(s["g0"]),
-        float(s["etaMax"]), float(s["rhoAir"]))
+    creep = inclined_plane.cap_creep(read_case_settings(case))   # at 19°
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
     late = history["maxMagU"].to_numpy()
     assert abs(late[-1] - creep) < 1e-4 * creep, (late[-1], creep)
