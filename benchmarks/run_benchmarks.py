@@ -25,6 +25,8 @@ import shutil
 import statistics
 import subprocess
 import sys
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -68,6 +70,7 @@ def _prepare(v: Variant, steps: int, dt: float, tag: str) -> Path:
                          ("endTime", f"{steps * dt:.10g}"), ("writeInterval", f"{steps * dt:.10g}")):
         _foam_set(case, "system/controlDict", entry, value)
     _foam_set(case, "system/controlDict", "functions", "{}")
+    _foam_set(case, "system/controlDict", "profiling", PROFILING)
     for entry, value in v.transport.items():
         _foam_set(case, "constant/transportProperties", entry, value)
     for file, entry, value in v.edits:
@@ -77,19 +80,125 @@ def _prepare(v: Variant, steps: int, dt: float, tag: str) -> Path:
     return case
 
 
-def _run(v: Variant, case: Path) -> tuple[float, float]:
-    """Wall seconds of the time loop and peak resident memory [MiB] of one run."""
+#: ESI OpenFOAM's own profiling: the time of the time loop and of every linear solve in it
+PROFILING = "{ active true; cpuInfo false; memInfo false; sysInfo false; }"
+
+
+@dataclass
+class Run:
+    """One run of a variant: time loop and linear solves per step, iterations per step."""
+
+    per_step: float
+    solvers_per_step: float
+    #: linear-solver iterations per step: U (all components) and p_rgh
+    u_iterations: float
+    p_iterations: float
+    #: peak resident memory [MiB]; NaN for MPI runs
+    rss: float
+
+
+def _profiling(case: Path) -> tuple[float, float]:
+    """Seconds of the time loop and of the linear solves inside it, from the last time's
+    uniform/profiling (the master's, in parallel)."""
+    roots = [case / "processor0", case]
+    files = sorted((f for root in roots for f in root.glob("*/uniform/profiling")),
+                   key=lambda f: float(f.parts[-3]))
+    if not files:
+        raise RuntimeError(f"no uniform/profiling written in {case}")
+    triggers = re.findall(r"id\s+(\d+);\s*(?:parentId\s+(\d+);)?\s*description\s+\"([^\"]*)\";"
+                          r"\s*calls\s+\d+;\s*totalTime\s+([\d.e+-]+);", files[-1].read_text())
+    parent = {i: p for i, p, _, _ in triggers}
+    loop = next(i for i, _, d, _ in triggers if d.startswith("time.run()"))
+
+    def in_loop(i: str) -> bool:
+        while i:
+            if i == loop:
+                return True
+            i = parent.get(i, "")
+        return False
+
+    total = next(float(t) for i, _, _, t in triggers if i == loop)
+    solves = sum(float(t) for i, _, d, t in triggers
+                 if d.startswith("fvMatrix::solve.") and in_loop(parent[i]))
+    return total, solves
+
+
+def _iterations(log: str, pattern: str) -> int:
+    return sum(int(n) for n in re.findall(
+        rf"Solving for {pattern}, .*No Iterations (\d+)", log))
+
+
+def _run(v: Variant, case: Path, steps: int) -> Run:
+    """Run one prepared case (steps fixed steps) and measure it."""
     cmd = [v.solver] if v.ranks == 1 else ["mpirun", "-np", str(v.ranks), v.solver, "-parallel"]
     proc = subprocess.run(["/usr/bin/time", "-f", "MAXRSS %M"] + cmd, cwd=case,
                           capture_output=True, text=True)
     if proc.returncode != 0:
         raise RuntimeError(f"{v.name} failed in {case}:\n{proc.stdout[-1500:]}{proc.stderr[-1500:]}")
     rss = float(re.search(r"MAXRSS (\d+)", proc.stderr).group(1)) / 1024
-    # The solver's own clock of the time loop, without start-up
-    clocks = re.findall(r"ExecutionTime = ([\d.e+-]+) s", proc.stdout)
-    first = float(clocks[0]) if clocks else 0.0
-    last = float(clocks[-1]) if clocks else 0.0
-    return last - first, (rss if v.ranks == 1 else float("nan"))
+    loop, solves = _profiling(case)
+    return Run(loop / steps, solves / steps,
+               _iterations(proc.stdout, "U[xyz]") / steps, _iterations(proc.stdout, "p_rgh") / steps,
+               rss if v.ranks == 1 else float("nan"))
+
+
+def _interleaved(vs: list[Variant], repeats: int, steps: int,
+                 dt: Callable[[Variant], float]) -> dict[str, list[Run]]:
+    """Every repeat runs every variant once, so that a slow spell of the machine spreads
+    over all variants instead of biasing one."""
+    runs: dict[str, list[Run]] = {v.name: [] for v in vs}
+    for repeat in range(repeats):
+        for v in vs:
+            case = _prepare(v, steps, dt(v), f"r{repeat}")
+            runs[v.name].append(_run(v, case, steps))
+            shutil.rmtree(case)
+    return runs
+
+
+def throughput_ceiling(v: Variant, repeats: int, steps: int, dt: float) -> dict[str, object]:
+    """What two cores give to two independent serial runs of the same case: the ceiling of
+    a 2-rank speed-up on this machine that no decomposition can pass (shared memory
+    bandwidth and caches, or two virtual cores on one physical core)."""
+    alone, together = [], []
+    for repeat in range(repeats):
+        cases = [_prepare(v, steps, dt, f"ceiling{repeat}-{i}") for i in range(2)]
+        alone.append(_run(v, cases[0], steps).per_step)
+        shutil.rmtree(cases[0])
+        cases[0] = _prepare(v, steps, dt, f"ceiling{repeat}-0")
+        with ThreadPoolExecutor(2) as pool:
+            both = list(pool.map(lambda c: _run(v, c, steps).per_step, cases))
+        together.append(sum(both) / 2)
+        for case in cases:
+            shutil.rmtree(case)
+    one, two = statistics.median(alone), statistics.median(together)
+    return {"case": v.name, "alone s/step": one, "two at once s/step": two,
+            "slow-down": two / one, "speed-up ceiling": 2 * one / two}
+
+
+def _cost_row(v: Variant, runs: list[Run], reference: list[Run] | None,
+              serial: list[Run] | None) -> dict[str, object]:
+    """The table row of one variant: medians over its repeats."""
+    per_step = statistics.median(r.per_step for r in runs)
+    solvers = statistics.median(r.solvers_per_step for r in runs)
+    rest = statistics.median(r.per_step - r.solvers_per_step for r in runs)
+    row: dict[str, object] = {
+        "variant": v.name, "ranks": v.ranks,
+        "median s/step": per_step,
+        "min s/step": min(r.per_step for r in runs), "max s/step": max(r.per_step for r in runs),
+        "linear solvers s/step": solvers, "other s/step": rest,
+        "U iterations/step": statistics.median(r.u_iterations for r in runs),
+        "p_rgh iterations/step": statistics.median(r.p_iterations for r in runs),
+    }
+    if reference is not None:
+        row["ratio"] = per_step / statistics.median(r.per_step for r in reference)
+        row["ratio of other"] = rest / statistics.median(
+            r.per_step - r.solvers_per_step for r in reference)
+    if serial is not None:
+        speed_up = statistics.median(r.per_step for r in serial) / per_step
+        row["speed-up vs 1 rank"] = speed_up
+        row["efficiency"] = speed_up / v.ranks
+    row["peak RSS [MiB]"] = max(r.rss for r in runs)
+    return row
 
 
 def variants(collapse_cells: tuple[int, int]) -> list[Variant]:
@@ -142,49 +251,33 @@ def chute_variants() -> list[Variant]:
     return out
 
 
-def _cells(case: Path) -> int:
-    owner = (case / "constant" / "polyMesh" / "owner").read_text()
-    m = re.search(r"nCells:\s*(\d+)", owner)
-    return int(m.group(1)) if m else -1
+def _chute_cells(v: Variant) -> int:
+    """Cells of a chute variant's structured mesh: nx ny (nzIn + nzAir)."""
+    nx, ny, nz_in, nz_air = (int(v.settings[k]) for k in ("nx", "ny", "nzIn", "nzAir"))
+    return nx * ny * (nz_in + nz_air)
+
+
+def _chute_dt(v: Variant) -> float:
+    # Fixed steps from the initial state: at 1 ms the default mesh blew up in 9 steps
+    # (Courant number 0.16 to 10); the adaptive run starts at 0.1 ms and grows the step
+    return {"default": 2.5e-4, "fine": 1.25e-4}[v.name.split("-")[1]]
 
 
 def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Cost per step at a fixed step (1 and 2 ranks, both meshes), and the wall time per
     simulated second of adaptive 2-rank runs."""
     vs = chute_variants()
-    # Fixed steps from the initial state: at 1 ms the default mesh blew up in 9 steps
-    # (Courant number 0.16 to 10); the adaptive run starts at 0.1 ms and grows the step
-    dt = {"default": 2.5e-4, "fine": 1.25e-4}
-    times: dict[str, list[float]] = {v.name: [] for v in vs}
-    memory: dict[str, float] = {}
-    cells: dict[str, int] = {}
-    for repeat in range(repeats):
-        for v in vs:
-            mesh = v.name.split("-")[1]
-            case = _prepare(v, steps, dt[mesh], f"r{repeat}")
-            cells[v.name] = _cells(case)
-            seconds, rss = _run(v, case)
-            times[v.name].append(seconds / steps)
-            if rss == rss:
-                memory[v.name] = max(memory.get(v.name, 0.0), rss)
-            shutil.rmtree(case)
+    runs = _interleaved(vs, repeats, steps, _chute_dt)
     rows = []
-    stock = statistics.median(times["chute-fine-noSlipWalls-interFoam-Newtonian"])
     for v in vs:
-        per_step = statistics.median(times[v.name])
-        serial = statistics.median(times.get(v.name.replace("2ranks", "1rank"), [per_step]))
-        rows.append({
-            "variant": v.name, "ranks": v.ranks, "cells": cells[v.name],
-            "fixed dt [s]": dt[v.name.split("-")[1]], "median s/step": per_step,
-            "min s/step": min(times[v.name]), "max s/step": max(times[v.name]),
-            "speed-up vs 1 rank": serial / per_step if v.ranks > 1 else float("nan"),
-            "efficiency": serial / per_step / v.ranks if v.ranks > 1 else float("nan"),
-            "ratio to stock interFoam (no-slip walls)": per_step / stock
-            if "noSlipWalls" in v.name else float("nan"),
-            "peak RSS [MiB]": memory.get(v.name, float("nan")),
-            "RSS per million cells [MiB]": memory[v.name] / cells[v.name] * 1e6
-            if v.name in memory else float("nan"),
-        })
+        stock = runs["chute-fine-noSlipWalls-interFoam-Newtonian"] if "noSlipWalls" in v.name else None
+        serial = runs[v.name.replace("2ranks", "1rank")] if v.ranks > 1 else None
+        row = _cost_row(v, runs[v.name], stock, serial)
+        cells = _chute_cells(v)
+        row = {"variant": v.name, "cells": cells, "fixed dt [s]": _chute_dt(v), **row}
+        if v.ranks == 1:
+            row["RSS per million cells [MiB]"] = row["peak RSS [MiB]"] / cells * 1e6
+        rows.append(row)
     cost = pd.DataFrame(rows)
 
     rows = []
@@ -205,7 +298,7 @@ def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFra
         clocks = re.findall(r"ExecutionTime = ([\d.e+-]+) s", proc.stdout)
         n_steps = len(re.findall(r"^Time = ", proc.stdout, re.MULTILINE))
         wall = float(clocks[-1]) - float(clocks[0])
-        rows.append({"mesh": v.name.split("-")[1], "cells": _cells(case), "ranks": 2,
+        rows.append({"mesh": v.name.split("-")[1], "cells": _chute_cells(v), "ranks": 2,
                      "simulated [s]": CHUTE_WINDOW, "steps": n_steps,
                      "mean dt [s]": CHUTE_WINDOW / n_steps,
                      "wall [s]": wall, "wall per simulated second [s]": wall / CHUTE_WINDOW})
@@ -306,34 +399,18 @@ def main(argv: list[str]) -> int:
     WORK.mkdir(parents=True, exist_ok=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
     vs = variants(tuple(args.cells))
-    times: dict[str, list[float]] = {v.name: [] for v in vs}
-    memory: dict[str, float] = {}
-    for repeat in range(args.repeats):
-        for v in vs:  # interleaved: every repeat runs every variant once
-            case = _prepare(v, args.steps, args.dt, f"r{repeat}")
-            seconds, rss = _run(v, case)
-            times[v.name].append(seconds / args.steps)
-            if rss == rss:  # not NaN: serial runs only
-                memory[v.name] = max(memory.get(v.name, 0.0), rss)
-            shutil.rmtree(case)
-
-    reference = statistics.median(times["interFoam-Newtonian"])
-    serial = statistics.median(times["granularInterFoam-Jop-cap"])
+    runs = _interleaved(vs, args.repeats, args.steps, lambda v: args.dt)
     cells = args.cells[0] * args.cells[1]
     rows = []
     for v in vs:
-        per_step = statistics.median(times[v.name])
-        rows.append({
-            "variant": v.name, "ranks": v.ranks, "cells": cells,
-            "median s/step": per_step,
-            "min s/step": min(times[v.name]), "max s/step": max(times[v.name]),
-            "ratio to interFoam-Newtonian": per_step / reference,
-            "speed-up vs 1 rank": serial / per_step if v.ranks > 1 else float("nan"),
-            "peak RSS [MiB]": memory.get(v.name, float("nan")),
-        })
+        row = _cost_row(v, runs[v.name], runs["interFoam-Newtonian"],
+                        runs["granularInterFoam-Jop-cap"] if v.ranks > 1 else None)
+        rows.append({"variant": v.name, "cells": cells, **row})
     table = pd.DataFrame(rows)
     table.to_csv(RESULTS / "cost_per_step.csv", index=False)
     memory_note = ""
+    ceilings = [throughput_ceiling(next(v for v in vs if v.name == "granularInterFoam-Jop-cap"),
+                                   args.repeats, args.steps, args.dt)]
     tables = [(f"Column collapse, {args.cells[0]} x {args.cells[1]} cells, fixed dt "
                f"{args.dt:g} s, {args.steps} steps, median of {args.repeats} interleaved runs", table)]
     if not args.no_chute:
@@ -350,10 +427,17 @@ def main(argv: list[str]) -> int:
         small, large = serial.loc["chute-default-1rank"], serial.loc["chute-fine-1rank"]
         marginal = (large["peak RSS [MiB]"] - small["peak RSS [MiB]"]) \
             / (large["cells"] - small["cells"]) * 1e6
+        fine = next(v for v in chute_variants() if v.name == "chute-fine-1rank")
+        ceilings.append(throughput_ceiling(fine, args.repeats, args.chute_steps, _chute_dt(fine)))
         memory_note = (f"Memory: {marginal:.0f} MiB per million cells beyond a fixed "
                        f"{small['peak RSS [MiB]'] - marginal * small['cells'] / 1e6:.0f} MiB "
                        "(peak RSS of the serial chute runs on the two meshes; 3D hexahedra, "
                        "two phases, the rheology's fields).")
+    ceiling = pd.DataFrame(ceilings)
+    ceiling.to_csv(RESULTS / "throughput_ceiling.csv", index=False)
+    tables.append(("The machine's ceiling for 2 ranks: two independent serial runs at once "
+                   f"against one alone, median of {args.repeats}", ceiling))
+    print(ceiling.to_string(index=False))
     if not args.no_tts:
         tts = time_to_solution(args.repeats)
         tts.to_csv(RESULTS / "time_to_solution.csv", index=False)
@@ -365,17 +449,25 @@ def main(argv: list[str]) -> int:
         PROJECT / "benchmarks" / "RESULTS.md", "granularInterFoam benchmarks",
         tables=tables,
         notes=[f"Machine: {machine()}.",
-               "Time per step from the solver's ExecutionTime over the time loop (start-up "
-               "excluded), serial and MPI alike; peak RSS of serial runs (GNU time).",
+               "Time per step: wall time of the time loop (start-up excluded) from OpenFOAM's "
+               "profiling (controlDict profiling, the master's in parallel), divided by the "
+               "steps; 'linear solvers' is the part inside fvMatrix::solve (U, p_rgh and the "
+               "alpha predictor), 'other' the rest: assembly, the rheology, MULES, "
+               "diagnostics. 'ratio' compares the whole step with the stock interFoam run of "
+               "the table, 'ratio of other' the part outside the linear solvers. Peak RSS "
+               "of serial runs (GNU time).",
+               "The linear solves differ in iterations, not in settings (the same "
+               "fvSolution for both solvers): the granular viscosity (up to etaMax) makes "
+               "the momentum matrix far stiffer than the Newtonian grains' nu 1e-4 m2/s, "
+               "so U takes several times the iterations.",
+               "Ceiling for 2 ranks: two copies of a serial run started together share the "
+               "2 cores; 2 x (time alone)/(time together) bounds any 2-rank speed-up here.",
                "interFoam-Newtonian: stock interFoam with a Newtonian grain phase (nu 1e-4 m2/s: larger values blow up its PISO corrector at this dt); "
                "interFoam-muI: stock interFoam with this library's muI viscosityModel.",
                "Time to solution: the first written time (every 0.1 s) from which the error stays "
                "below the tolerance; the solver's ExecutionTime at that step, start-up (mesh "
                "and fields read) included. maxCo 2 and 5 give the same run: maxDeltaT "
                "(0.05 s) caps both.",
-               "Times are the solver's ExecutionTime: the CPU time of the (master) process. "
-               "Serial runs do not wait; Open MPI's ranks busy-poll while they wait, so it is "
-               "the wall time there too (ClockTime, in whole seconds, agrees).",
                "3D chute against stock interFoam: both with no-slip side walls (the Coulomb "
                "walls need the solver's registered mu), stock interFoam's grains Newtonian "
                "(nu 1e-4 m2/s), its PISO corrector; granularInterFoam with its tutorial "

@@ -105,6 +105,7 @@ Usage
 #include "wedgePolyPatch.H"
 #include "emptyPolyPatch.H"
 #include "granularInput.H"
+#include "fluxReconstruction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -72,7 +72,8 @@
             // viscosity is capped (the free-surface faces) relaxed only at
             // rAU/rAtU ~ 1e-10 per corrector and froze there, u(0) 1.6 % low
             // and not steady at nz = 64. The flux keeps rAtU.
-            U = HbyA + rAU*fvc::reconstruct((phig - p_rghEqn.flux())/rAtUf);
+            U = HbyA
+              + rAU*reconstruction.reconstruct((phig - p_rghEqn.flux())/rAtUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }

@@ -1,0 +1,65 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fluxReconstruction.H"
+#include "fvcSurfaceIntegrate.H"
+#include "extrapolatedCalculatedFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fluxReconstruction::fluxReconstruction(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    nf_("fluxReconstruction:nf", mesh.Sf()/mesh.magSf()),
+    invSum_
+    (
+        "fluxReconstruction:invSum",
+        inv(fvc::surfaceSum(nf_*mesh.Sf()))
+    )
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volVectorField>
+Foam::fluxReconstruction::reconstruct(const surfaceScalarField& phi) const
+{
+    auto tU = tmp<volVectorField>::New
+    (
+        IOobject
+        (
+            "volIntegrate(" + phi.name() + ')',
+            phi.instance(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        invSum_ & fvc::surfaceSum(nf_*phi),
+        extrapolatedCalculatedFvPatchField<vector>::typeName
+    );
+
+    tU.ref().correctBoundaryConditions();
+
+    return tU;
+}
+
+
+Foam::tmp<Foam::volVectorField>
+Foam::fluxReconstruction::reconstruct
+(
+    const tmp<surfaceScalarField>& tphi
+) const
+{
+    tmp<volVectorField> tU(reconstruct(tphi()));
+    tphi.clear();
+    return tU;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,100 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+Class
+    Foam::fluxReconstruction
+
+Description
+    The cell vector field of a face flux field (per unit area), as
+    fvc::reconstruct computes it,
+    \verbatim
+        U_P = inv(sum_f n_f S_f) & sum_f n_f phi_f,     n_f = S_f/|S_f|,
+    \endverbatim
+    with the mesh's part, n_f and the inverse tensor, kept from one call to
+    the next. fvc::reconstruct builds both again on every call, which made
+    up two thirds of its cost (three calls a time step, 7 % of a column
+    collapse step, benchmarks/results/profile.md). The mesh must not move
+    or change: the solver's mesh is static.
+
+    The result is the same to the last bit (the same operations in the same
+    order), with extrapolatedCalculated patches, as fvc::reconstruct.
+
+Usage
+    \verbatim
+    const fluxReconstruction reconstruction(mesh);
+    U = HbyA + rAU*reconstruction.reconstruct(phiCorr/rAUf);
+    \endverbatim
+
+SourceFiles
+    fluxReconstruction.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fluxReconstruction_H
+#define fluxReconstruction_H
+
+#include "volFields.H"
+#include "surfaceFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class fluxReconstruction Declaration
+\*---------------------------------------------------------------------------*/
+
+class fluxReconstruction
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        //- Unit face normals, Sf/magSf
+        const surfaceVectorField nf_;
+
+        //- inv(sum_f nf Sf) of every cell
+        const volTensorField invSum_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for a static mesh
+        explicit fluxReconstruction(const fvMesh& mesh);
+
+        //- No copy construct
+        fluxReconstruction(const fluxReconstruction&) = delete;
+
+        //- No copy assignment
+        void operator=(const fluxReconstruction&) = delete;
+
+
+    // Member Functions
+
+        //- The cell vectors of the face values phi (per unit face area)
+        tmp<volVectorField> reconstruct(const surfaceScalarField& phi) const;
+
+        //- As above, of a temporary
+        tmp<volVectorField> reconstruct
+        (
+            const tmp<surfaceScalarField>& tphi
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,165 @@
+"""Instruction profile per time step of granularInterFoam against stock interFoam.
+
+Usage: ``benchmarks/profile [--cells NX NZ] [--steps N1 N2]`` (valgrind's callgrind).
+Writes ``benchmarks/results/profile.md`` and ``benchmarks/results/profile_per_step.csv``.
+Where ``benchmarks/results/profile_baseline.csv`` exists (a ``profile_per_step.csv`` of an
+earlier commit, named in BASELINE_COMMIT) granularInterFoam's counts then are shown too.
+
+Method: each solver runs the column collapse (the benchmark's case and variants) twice
+under callgrind, N1 and N2 fixed steps of 1e-4 s. The difference of the two runs'
+inclusive instruction counts, divided by N2 - N1, is the cost of one step with the
+start-up (libraries, mesh, fields, the first flux correction) and the final write taken
+out exactly. Instruction counts do not depend on the machine's load, unlike wall times,
+so a change to the solver shows up even when it is a few per cent.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import run_benchmarks as rb  # noqa: E402
+from granular_validation import report  # noqa: E402
+
+#: The commit that profile_baseline.csv was measured on: before the hot-path changes
+#: (the zero explicit Laplacian skipped, the reconstruction's mesh part kept)
+BASELINE_COMMIT = "fdd4741"
+BASELINE = rb.RESULTS / "profile_baseline.csv"
+
+#: The solvers compared, by benchmark variant name
+SOLVERS = ("granularInterFoam-Jop-cap", "interFoam-Newtonian")
+
+#: Functions reported by name (the rest is in the csv): what both solvers do, and the
+#: rheology's own work
+REPORTED = (
+    r"^Foam::PCG::scalarSolve",
+    r"^Foam::PBiCGStab::scalarSolve",
+    r"^Foam::fvMatrix<double>::solveSegregated\(",
+    r"^Foam::fvMatrix<Foam::Vector<double> >::solveSegregated\(",
+    r"^Foam::MULES::",
+    r"^Foam::fvc::reconstruct<double>",
+    r"^Foam::fv::gaussGrad<Foam::Vector<double> >::calcGrad",
+    r"^Foam::fv::gaussGrad<double>::calcGrad",
+    r"^Foam::fv::correctedSnGrad<Foam::Vector<double> >::correction",
+    r"^Foam::fv::correctedSnGrad<double>::correction",
+    r"^Foam::fv::gaussLaplacianScheme<Foam::Vector<double>, double>::fvmLaplacian",
+    r"^Foam::fv::gaussLaplacianScheme<Foam::Vector<double>, double>::fvcLaplacian",
+    r"^Foam::fvMatrix<Foam::Vector<double> >::H1\(",
+    r"^Foam::fvMatrix<Foam::Vector<double> >::H\(",
+    r"^Foam::incompressibleTwoPhaseMixture::calcNu",
+    r"^Foam::interfaceProperties::correct",
+    r"^Foam::granularRheology::correct\(\)",
+    r"^Foam::granularRheology::update\(",
+    r"^Foam::granularRheology::etaFace",
+    r"^Foam::granularRheology::evaluate",
+    r"^Foam::granularRheology::updateStatistics",
+)
+
+
+def _function(line: str) -> tuple[str, int] | None:
+    """(function, inclusive instructions) of one callgrind_annotate line."""
+    m = re.match(r"\s*([\d,]+) \([\s\d.]+%\)\s+(\S.*)$", line)
+    if not m:
+        return None
+    where = m.group(2)
+    if re.search(r"\([\d,]+x\)(\s\[[^\]]*\])?$", where):
+        return None  # callgrind_annotate's per-context duplicate of a function
+    # "file:function [object]": keep the function; inlined code is attributed to
+    # "file:main", which is kept with its file
+    where = re.sub(r"\s\[[^\]]*\]$", "", where)
+    file, _, func = where.partition(":")
+    name = func if func and func != "main" else where
+    return name, int(m.group(1).replace(",", ""))
+
+
+def _callgrind(solver: str, case: Path) -> dict[str, int]:
+    out = case / "callgrind.out"
+    subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", solver],
+                   cwd=case, check=True, capture_output=True)
+    text = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100",
+                           str(out)], check=True, capture_output=True, text=True).stdout
+    counts: dict[str, int] = {}
+    for line in text.splitlines():
+        if "PROGRAM TOTALS" in line:
+            counts["PROGRAM TOTALS"] = int(line.split()[0].replace(",", ""))
+            continue
+        parsed = _function(line)
+        if parsed:
+            name, ir = parsed
+            counts[name] = counts.get(name, 0) + ir
+    return counts
+
+
+def per_step(cells: tuple[int, int], steps: tuple[int, int]) -> pd.DataFrame:
+    """Instructions per step of every function, one column per solver."""
+    variants = {v.name: v for v in rb.variants(cells)}
+    columns = {}
+    for name in SOLVERS:
+        v = variants[name]
+        runs = []
+        for n in steps:
+            case = rb._prepare(v, n, 1e-4, f"profile{n}")
+            # No write at the end: the two runs' writes differ in content, not per step
+            rb._foam_set(case, "system/controlDict", "writeInterval", "1e6")
+            runs.append(_callgrind(v.solver, case))
+        first, second = runs
+        columns[name] = {f: (second[f] - first.get(f, 0)) / (steps[1] - steps[0])
+                         for f in second}
+    table = pd.DataFrame(columns).fillna(0.0)
+    table.index.name = "function"
+    return table
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cells", type=int, nargs=2, default=(100, 50))
+    parser.add_argument("--steps", type=int, nargs=2, default=(5, 15))
+    args = parser.parse_args(argv)
+    table = per_step(tuple(args.cells), tuple(args.steps))
+    rb.RESULTS.mkdir(parents=True, exist_ok=True)
+    table.sort_values(SOLVERS[0], ascending=False).to_csv(rb.RESULTS / "profile_per_step.csv")
+
+    if BASELINE.exists():
+        before = pd.read_csv(BASELINE, index_col=0)[SOLVERS[0]]
+        table.insert(1, f"{SOLVERS[0]} at {BASELINE_COMMIT}", before.reindex(table.index))
+    total = table.loc["PROGRAM TOTALS"]
+    rows = []
+    for pattern in ("^PROGRAM TOTALS$",) + REPORTED:
+        for name in table.index[table.index.str.contains(pattern, regex=True)]:
+            label = "one time step" if name == "PROGRAM TOTALS" else f"`{name[:110]}`"
+            rows.append({"function": label, **{
+                f"{c} [M instr/step]": table.loc[name, c] / 1e6 for c in table.columns}})
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=rb.PROJECT,
+                            capture_output=True, text=True).stdout.strip()
+    lines = [
+        "# Instructions per time step: granularInterFoam against stock interFoam",
+        "",
+        f"Column collapse {args.cells[0]} x {args.cells[1]} cells, fixed dt 1e-4 s; "
+        f"difference of runs of {args.steps[1]} and {args.steps[0]} steps under callgrind, "
+        f"per step (start-up excluded, no write). Commit {commit}; regenerate with "
+        "`benchmarks/profile`. Inclusive counts: a function includes what it calls. "
+        "granularInterFoam's grains follow mu(I) (Jop, cap); stock interFoam's are Newtonian "
+        "(nu 1e-4 m2/s). Stock interFoam's binary has no symbols: the templates compiled into "
+        "it (fvMatrix::H, fvc::reconstruct, MULES) count in its total only, shown here as 0.",
+        "",
+        report.markdown_table(pd.DataFrame(rows), "{:.2f}"),
+        "",
+        "Ratio of the totals per step, granularInterFoam to stock interFoam: "
+        f"{total[SOLVERS[0]] / total[SOLVERS[1]]:.3f}"
+        + (f" ({total.iloc[1] / total[SOLVERS[1]]:.3f} at {BASELINE_COMMIT})."
+           if BASELINE.exists() else "."),
+        "",
+    ]
+    (rb.RESULTS / "profile.md").write_text("\n".join(lines))
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
