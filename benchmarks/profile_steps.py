@@ -16,6 +16,7 @@ so a change to the solver shows up even when it is a few per cent.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import re
 import subprocess
 import sys
@@ -96,18 +97,28 @@ def _callgrind(solver: str, case: Path) -> dict[str, int]:
     return counts
 
 
-def per_step(cells: tuple[int, int], steps: tuple[int, int]) -> pd.DataFrame:
+def _variants(case: str, cells: tuple[int, ...] | None) -> tuple[list[rb.Variant], float]:
+    """The two solvers' variants on the column collapse or the 3D chute, and the step."""
+    if case == "collapse":
+        by_name = {v.name: v for v in rb.variants(cells or (100, 50))}
+        return [by_name[name] for name in SOLVERS], 1e-4
+    # The chute with no-slip side walls (stock interFoam cannot run the Coulomb walls)
+    mesh = dict(zip(("nx", "ny", "nzIn", "nzAir"), map(str, cells or rb.CHUTE_MESHES["default"])))
+    chute = {v.name: v for v in rb.chute_variants()}
+    return [dataclasses.replace(chute[f"chute-fine-noSlipWalls-{name}"], settings=mesh)
+            for name in ("granularInterFoam", "interFoam-Newtonian")], 2.5e-4
+
+
+def per_step(variants: list[rb.Variant], dt: float, steps: tuple[int, int]) -> pd.DataFrame:
     """Instructions per step of every function, one column per solver."""
-    variants = {v.name: v for v in rb.variants(cells)}
     columns = {}
-    for name in SOLVERS:
-        v = variants[name]
+    for name, v in zip(SOLVERS, variants):
         runs = []
         for n in steps:
-            case = rb._prepare(v, n, 1e-4, f"profile{n}")
+            case_dir = rb._prepare(v, n, dt, f"profile{n}")
             # No write at the end: the two runs' writes differ in content, not per step
-            rb._foam_set(case, "system/controlDict", "writeInterval", "1e6")
-            runs.append(_callgrind(v.solver, case))
+            rb._foam_set(case_dir, "system/controlDict", "writeInterval", "1e6")
+            runs.append(_callgrind(v.solver, case_dir))
         first, second = runs
         columns[name] = {f: (second[f] - first.get(f, 0)) / (steps[1] - steps[0])
                          for f in second}
@@ -118,14 +129,20 @@ def per_step(cells: tuple[int, int], steps: tuple[int, int]) -> pd.DataFrame:
 
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cells", type=int, nargs=2, default=(100, 50))
+    parser.add_argument("--case", choices=("collapse", "chute"), default="collapse",
+                        help="the column collapse (default) or the 3D chute, no-slip walls")
+    parser.add_argument("--cells", type=int, nargs="+",
+                        help="nx nz (collapse, default 100 50) or nx ny nzIn nzAir (chute, "
+                        "default: the tutorial's)")
     parser.add_argument("--steps", type=int, nargs=2, default=(5, 15))
     args = parser.parse_args(argv)
-    table = per_step(tuple(args.cells), tuple(args.steps))
+    variants, dt = _variants(args.case, tuple(args.cells) if args.cells else None)
+    table = per_step(variants, dt, tuple(args.steps))
     rb.RESULTS.mkdir(parents=True, exist_ok=True)
-    table.sort_values(SOLVERS[0], ascending=False).to_csv(rb.RESULTS / "profile_per_step.csv")
+    suffix = "" if args.case == "collapse" else f"_{args.case}"
+    table.sort_values(SOLVERS[0], ascending=False).to_csv(rb.RESULTS / f"profile_per_step{suffix}.csv")
 
-    if BASELINE.exists():
+    if BASELINE.exists() and args.case == "collapse":
         before = pd.read_csv(BASELINE, index_col=0)[SOLVERS[0]]
         table.insert(1, f"{SOLVERS[0]} at {BASELINE_COMMIT}", before.reindex(table.index))
     total = table.loc["PROGRAM TOTALS"]
@@ -140,7 +157,8 @@ def main(argv: list[str]) -> int:
     lines = [
         "# Instructions per time step: granularInterFoam against stock interFoam",
         "",
-        f"Column collapse {args.cells[0]} x {args.cells[1]} cells, fixed dt 1e-4 s; "
+        f"{'Column collapse' if args.case == 'collapse' else '3D chute, no-slip side walls'} "
+        f"({', '.join(f'{k} {n}' for k, n in variants[0].settings.items())}), fixed dt {dt:g} s; "
         f"difference of runs of {args.steps[1]} and {args.steps[0]} steps under callgrind, "
         f"per step (start-up excluded, no write). Commit {commit}; regenerate with "
         "`benchmarks/profile`. Inclusive counts: a function includes what it calls. "
@@ -153,10 +171,10 @@ def main(argv: list[str]) -> int:
         "Ratio of the totals per step, granularInterFoam to stock interFoam: "
         f"{total[SOLVERS[0]] / total[SOLVERS[1]]:.3f}"
         + (f" ({total.iloc[1] / total[SOLVERS[1]]:.3f} at {BASELINE_COMMIT})."
-           if BASELINE.exists() else "."),
+           if len(table.columns) > 2 else "."),
         "",
     ]
-    (rb.RESULTS / "profile.md").write_text("\n".join(lines))
+    (rb.RESULTS / f"profile{suffix}.md").write_text("\n".join(lines))
     print("\n".join(lines))
     return 0
 

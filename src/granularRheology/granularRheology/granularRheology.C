@@ -10,8 +10,6 @@ License
 #include "granularRheology.H"
 #include "granularInput.H"
 #include "fvcGrad.H"
-#include "uncorrectedSnGrad.H"
-#include "surfaceInterpolate.H"
 #include "fvMesh.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -72,6 +70,21 @@ void Foam::granularRheology::evaluate
     {
         eta[i] = min(mu[i]*pGrain[i]/gammaDotR[i], etaMax_);
         yielded[i] = (eta[i]*gammaDot[i] >= mus*pGrain[i]) ? 1 : 0;
+    }
+}
+
+
+void Foam::granularRheology::strainRate
+(
+    const tensorField& gradU,
+    scalarField& gammaDot
+)
+{
+    // A loop rather than field algebra: sqrt(2.0)*mag(symm(gradU)) made two
+    // temporary fields (a symmTensor one) per call
+    forAll(gammaDot, i)
+    {
+        gammaDot[i] = sqrt(2.0)*mag(symm(gradU[i]));
     }
 }
 
@@ -157,7 +170,16 @@ void Foam::granularRheology::updateStatistics()
 void Foam::granularRheology::update()
 {
     gradU_ = fvc::grad(U_);
-    gammaDot_ = sqrt(2.0)*mag(symm(gradU_));
+
+    strainRate(gradU_.primitiveField(), gammaDot_.primitiveFieldRef());
+    forAll(gammaDot_.boundaryField(), patchi)
+    {
+        strainRate
+        (
+            gradU_.boundaryField()[patchi],
+            gammaDot_.boundaryFieldRef()[patchi]
+        );
+    }
 
     evaluate
     (
@@ -253,22 +275,27 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::etaFace() const
 {
     const fvMesh& mesh = U_.mesh();
 
-    // The normal derivative across the face, with the non-orthogonal
-    // correction of the corrected snGrad scheme from the same cell gradient
-    const surfaceVectorField nf(mesh.Sf()/mesh.magSf());
-    surfaceTensorField gradUf(fvc::interpolate(gradU_));
-    const surfaceVectorField snGradU
-    (
-        fv::uncorrectedSnGrad<vector>::snGrad
-        (
-            U_, mesh.nonOrthDeltaCoeffs(), "snGrad(U)"
-        )
-      + (mesh.nonOrthCorrectionVectors() & gradUf)
-    );
-    gradUf += nf*(snGradU - (nf & gradUf));
+    // Face velocity gradient: the linearly interpolated cell gradient with its
+    // normal part replaced by the corrected snGrad (the difference across the
+    // face plus the non-orthogonal correction from the same gradient). One
+    // pass over the faces: the field algebra of the same formulas made eight
+    // temporary face fields, three of them tensors, and cost 5 % of a 3D step
+    const surfaceScalarField& weights = mesh.weights();
+    const surfaceScalarField& deltaCoeffs = mesh.nonOrthDeltaCoeffs();
+    const surfaceVectorField& corrVecs = mesh.nonOrthCorrectionVectors();
+    const surfaceVectorField& Sf = mesh.Sf();
+    const surfaceScalarField& magSf = mesh.magSf();
 
-    const surfaceScalarField gammaDotf(sqrt(2.0)*mag(symm(gradUf)));
-    const surfaceScalarField pGrainf(fvc::interpolate(pGrain_));
+    const auto faceStrainRate = []
+    (
+        const vector& nf,
+        const tensor& gradUf,
+        const vector& snGradU
+    )
+    {
+        return
+            sqrt(2.0)*mag(symm(gradUf + nf*(snGradU - (nf & gradUf))));
+    };
 
     auto tetaf = tmp<surfaceScalarField>::New
     (
@@ -287,24 +314,80 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::etaFace() const
     surfaceScalarField& etaf = tetaf.ref();
 
     // I, mu and yielded on the faces are not kept
+    const auto evaluateFaces = [&]
+    (
+        const scalarField& gammaDotf,
+        const scalarField& pGrainf,
+        scalarField& eta
+    )
     {
-        scalarField I(etaf.size()), mu(etaf.size()), yielded(etaf.size());
-        evaluate
-        (
-            gammaDotf.primitiveField(), pGrainf.primitiveField(),
-            I, mu, etaf.primitiveFieldRef(), yielded
-        );
+        scalarField I(eta.size()), mu(eta.size()), yielded(eta.size());
+        evaluate(gammaDotf, pGrainf, I, mu, eta, yielded);
+    };
+
+    {
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        const tensorField& gradU = gradU_.primitiveField();
+        const vectorField& U = U_.primitiveField();
+        const scalarField& p = pGrain_.primitiveField();
+
+        scalarField gammaDotf(nei.size()), pGrainf(nei.size());
+        forAll(nei, facei)
+        {
+            const label o = own[facei];
+            const label n = nei[facei];
+            const scalar w = weights[facei];
+
+            // As OpenFOAM's linear scheme: w (phi_P - phi_N) + phi_N
+            const tensor gradUf = w*(gradU[o] - gradU[n]) + gradU[n];
+            const vector snGradU =
+                deltaCoeffs[facei]*(U[n] - U[o])
+              + (corrVecs[facei] & gradUf);
+
+            gammaDotf[facei] =
+                faceStrainRate(Sf[facei]/magSf[facei], gradUf, snGradU);
+            pGrainf[facei] = w*(p[o] - p[n]) + p[n];
+        }
+        evaluateFaces(gammaDotf, pGrainf, etaf.primitiveFieldRef());
     }
 
     forAll(etaf.boundaryField(), patchi)
     {
-        scalarField& etafp = etaf.boundaryFieldRef()[patchi];
-        scalarField I(etafp.size()), mu(etafp.size()), yielded(etafp.size());
-        evaluate
-        (
-            gammaDotf.boundaryField()[patchi], pGrainf.boundaryField()[patchi],
-            I, mu, etafp, yielded
-        );
+        const fvPatchVectorField& Up = U_.boundaryField()[patchi];
+        const fvPatchTensorField& gradUp = gradU_.boundaryField()[patchi];
+        const fvPatchScalarField& pp = pGrain_.boundaryField()[patchi];
+        const vectorField nf(Sf.boundaryField()[patchi]/magSf.boundaryField()[patchi]);
+
+        tensorField gradUf;
+        vectorField snGradU;
+        scalarField pGrainf;
+        if (gradUp.coupled())
+        {
+            const scalarField& w = weights.boundaryField()[patchi];
+            gradUf =
+                w*gradUp.patchInternalField()
+              + (1 - w)*gradUp.patchNeighbourField();
+            snGradU =
+                Up.snGrad(deltaCoeffs.boundaryField()[patchi])
+              + (corrVecs.boundaryField()[patchi] & gradUf);
+            pGrainf =
+                w*pp.patchInternalField() + (1 - w)*pp.patchNeighbourField();
+        }
+        else
+        {
+            gradUf = gradUp;
+            snGradU = Up.snGrad();
+            pGrainf = pp;
+        }
+
+        scalarField gammaDotf(nf.size());
+        forAll(nf, facei)
+        {
+            gammaDotf[facei] =
+                faceStrainRate(nf[facei], gradUf[facei], snGradU[facei]);
+        }
+        evaluateFaces(gammaDotf, pGrainf, etaf.boundaryFieldRef()[patchi]);
     }
 
     return tetaf;

@@ -174,6 +174,9 @@ private:
         //- Cell statistics of the current fields
         void updateStatistics();
 
+        //- sqrt(2) |symm(gradU)| of every value
+        static void strainRate(const tensorField& gradU, scalarField& gammaDot);
+
         //- Make a registered scalar field (not written until read())
         static volScalarField makeField
         (
@@ -264,7 +267,9 @@ public:
             //  that the stress a face carries follows mu(I) p of that face:
             //  interpolating cell viscosities instead overestimates it where
             //  eta varies steeply (near a yield surface, at a free surface).
-            //  Uses the velocity gradient of the last correct().
+            //  Uses the velocity gradient of the last correct(), interpolated
+            //  linearly, and the corrected snGrad's non-orthogonal part from
+            //  the same gradient.
             tmp<surfaceScalarField> etaFace() const;
 
             //- Its values on a patch
