@@ -105,14 +105,15 @@ def _variants(case: str, cells: tuple[int, ...] | None) -> tuple[list[rb.Variant
     # The chute with no-slip side walls (stock interFoam cannot run the Coulomb walls)
     mesh = dict(zip(("nx", "ny", "nzIn", "nzAir"), map(str, cells or rb.CHUTE_MESHES["default"])))
     chute = {v.name: v for v in rb.chute_variants()}
-    return [dataclasses.replace(chute[f"chute-fine-noSlipWalls-{name}"], settings=mesh)
+    return [dataclasses.replace(chute[f"chute-fine-noSlipWalls-{name}"], settings=mesh,
+                                name=f"chute-noSlipWalls-{name}")
             for name in ("granularInterFoam", "interFoam-Newtonian")], 2.5e-4
 
 
 def per_step(variants: list[rb.Variant], dt: float, steps: tuple[int, int]) -> pd.DataFrame:
-    """Instructions per step of every function, one column per solver."""
+    """Instructions per step of every function, one column per variant."""
     columns = {}
-    for name, v in zip(SOLVERS, variants):
+    for v in variants:
         runs = []
         for n in steps:
             case_dir = rb._prepare(v, n, dt, f"profile{n}")
@@ -120,7 +121,7 @@ def per_step(variants: list[rb.Variant], dt: float, steps: tuple[int, int]) -> p
             rb._foam_set(case_dir, "system/controlDict", "writeInterval", "1e6")
             runs.append(_callgrind(v.solver, case_dir))
         first, second = runs
-        columns[name] = {f: (second[f] - first.get(f, 0)) / (steps[1] - steps[0])
+        columns[v.name] = {f: (second[f] - first.get(f, 0)) / (steps[1] - steps[0])
                          for f in second}
     table = pd.DataFrame(columns).fillna(0.0)
     table.index.name = "function"
@@ -140,11 +141,12 @@ def main(argv: list[str]) -> int:
     table = per_step(variants, dt, tuple(args.steps))
     rb.RESULTS.mkdir(parents=True, exist_ok=True)
     suffix = "" if args.case == "collapse" else f"_{args.case}"
-    table.sort_values(SOLVERS[0], ascending=False).to_csv(rb.RESULTS / f"profile_per_step{suffix}.csv")
+    granular, stock = table.columns[:2]
+    table.sort_values(granular, ascending=False).to_csv(rb.RESULTS / f"profile_per_step{suffix}.csv")
 
     if BASELINE.exists() and args.case == "collapse":
-        before = pd.read_csv(BASELINE, index_col=0)[SOLVERS[0]]
-        table.insert(1, f"{SOLVERS[0]} at {BASELINE_COMMIT}", before.reindex(table.index))
+        before = pd.read_csv(BASELINE, index_col=0)[granular]
+        table.insert(1, f"{granular} at {BASELINE_COMMIT}", before.reindex(table.index))
     total = table.loc["PROGRAM TOTALS"]
     rows = []
     for pattern in ("^PROGRAM TOTALS$",) + REPORTED:
@@ -162,15 +164,15 @@ def main(argv: list[str]) -> int:
         f"difference of runs of {args.steps[1]} and {args.steps[0]} steps under callgrind, "
         f"per step (start-up excluded, no write). Commit {commit}; regenerate with "
         "`benchmarks/profile`. Inclusive counts: a function includes what it calls. "
-        "granularInterFoam's grains follow mu(I) (Jop, cap); stock interFoam's are Newtonian "
-        "(nu 1e-4 m2/s). Stock interFoam's binary has no symbols: the templates compiled into "
+        "granularInterFoam's grains follow mu(I) (the tutorial's law); stock interFoam's are "
+        "Newtonian (nu 1e-4 m2/s). Stock interFoam's binary has no symbols: the templates compiled into "
         "it (fvMatrix::H, fvc::reconstruct, MULES) count in its total only, shown here as 0.",
         "",
         report.markdown_table(pd.DataFrame(rows), "{:.2f}"),
         "",
         "Ratio of the totals per step, granularInterFoam to stock interFoam: "
-        f"{total[SOLVERS[0]] / total[SOLVERS[1]]:.3f}"
-        + (f" ({total.iloc[1] / total[SOLVERS[1]]:.3f} at {BASELINE_COMMIT})."
+        f"{total[granular] / total[stock]:.3f}"
+        + (f" ({total.iloc[1] / total[stock]:.3f} at {BASELINE_COMMIT})."
            if len(table.columns) > 2 else "."),
         "",
     ]

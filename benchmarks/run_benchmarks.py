@@ -6,7 +6,11 @@ tests: nothing here passes or fails.
 
 Method: every variant runs the same case with a fixed time step for the same number of
 steps and the same linear-solver settings; the variants are interleaved and repeated, and
-the median wall time per step is reported, with the peak resident memory (GNU time).
+the median wall time per step is reported, split by OpenFOAM's profiling into the linear
+solves and the rest, with the linear-solver iterations and the peak resident memory (GNU
+time). Wall times on this machine vary by 10-20 % from run to run, so the same variants'
+instructions per step (callgrind, start-up differenced out) are reported too, and the
+ceiling that two cores give two independent serial runs.
 
 The 3D case is the holyoakeChute38 tutorial on its default mesh (25 600 cells) and on a
 finer one (204 800 cells, twice as fine in every direction), on 1 and 2 ranks: cost per
@@ -375,6 +379,40 @@ def time_to_solution(repeats: int) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: Momentum (U) and scalar (p_rgh, alpha) linear solves in callgrind's function names
+U_SOLVE = "Foam::fvMatrix<Foam::Vector<double> >::solveSegregated(Foam::dictionary const&)"
+SCALAR_SOLVE = "Foam::fvMatrix<double>::solveSegregated(Foam::dictionary const&)"
+
+
+def instruction_counts() -> pd.DataFrame:
+    """Instructions per step (callgrind, start-up excluded) of every column-collapse variant
+    and of the chute against stock interFoam: what the wall times measure, without this
+    machine's 10-20 % noise."""
+    import profile_steps
+
+    collapse = {v.name: v for v in variants((100, 50))}
+    names = ["interFoam-Newtonian", "interFoam-muI", "granularInterFoam-Jop-cap",
+             "granularInterFoam-Jop-ChauchatMedale", "granularInterFoam-BarkerGray-cap"]
+    chute, chute_dt = profile_steps._variants("chute", None)
+    tables = [("column collapse 100 x 50", profile_steps.per_step(
+                  [collapse[n] for n in names], 1e-4, (5, 15)), "interFoam-Newtonian"),
+              ("3D chute 25 600 cells, no-slip walls", profile_steps.per_step(
+                  chute, chute_dt, (3, 8)), chute[1].name)]
+    rows = []
+    for case, table, reference in tables:
+        def split(name: str) -> tuple[float, float, float]:
+            total = table.loc["PROGRAM TOTALS", name]
+            u = table.loc[U_SOLVE, name] if U_SOLVE in table.index else 0.0
+            return total, u, total - u
+        ref_total, ref_u, ref_rest = split(reference)
+        for name in table.columns:
+            total, u, rest = split(name)
+            rows.append({"case": case, "variant": name, "M instr/step": total / 1e6,
+                         "U solve M/step": u / 1e6, "other M/step": rest / 1e6,
+                         "ratio": total / ref_total, "ratio without the U solve": rest / ref_rest})
+    return pd.DataFrame(rows)
+
+
 def machine() -> str:
     cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
                 if line.startswith("model name")), platform.processor())
@@ -394,6 +432,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--chute-steps", type=int, default=20)
     parser.add_argument("--no-chute", action="store_true", help="no 3D chute benchmark")
     parser.add_argument("--no-tts", action="store_true", help="no time-to-solution study")
+    parser.add_argument("--no-instructions", action="store_true",
+                        help="no callgrind instruction counts (needs valgrind)")
     args = parser.parse_args(argv)
 
     WORK.mkdir(parents=True, exist_ok=True)
@@ -433,6 +473,12 @@ def main(argv: list[str]) -> int:
                        f"{small['peak RSS [MiB]'] - marginal * small['cells'] / 1e6:.0f} MiB "
                        "(peak RSS of the serial chute runs on the two meshes; 3D hexahedra, "
                        "two phases, the rheology's fields).")
+    if not args.no_instructions and shutil.which("valgrind"):
+        instructions = instruction_counts()
+        instructions.to_csv(RESULTS / "instructions_per_step.csv", index=False)
+        tables.insert(1, ("Instructions per step (callgrind; runs of 15 and 5 steps, 8 and 3 for "
+                          "the chute, differenced), against stock interFoam", instructions))
+        print(instructions.to_string(index=False))
     ceiling = pd.DataFrame(ceilings)
     ceiling.to_csv(RESULTS / "throughput_ceiling.csv", index=False)
     tables.append(("The machine's ceiling for 2 ranks: two independent serial runs at once "
@@ -475,7 +521,11 @@ def main(argv: list[str]) -> int:
                "3D chute: hierarchical decomposition (2 1 1), cut across the chute's length; "
                "the wall time per simulated second of the whole tutorial run is in its README.",
                "Regenerate: benchmarks/run (options --repeats, --steps, --cells, --dt, "
-               "--chute-steps, --no-chute, --no-tts)."] + ([memory_note] if memory_note else []))
+               "--chute-steps, --no-chute, --no-tts, --no-instructions); the per-function "
+               "instruction profile: benchmarks/profile (results/profile.md).",
+               "Instructions per step: 'U solve' is fvMatrix<vector>::solveSegregated (the "
+               "momentum solve), 'other' everything else in the step; the same linear-solver "
+               "settings, so the U solve differs by its iterations only."] + ([memory_note] if memory_note else []))
     print(table.to_string(index=False))
     return 0
 
