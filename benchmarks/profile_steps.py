@@ -80,12 +80,13 @@ def _function(line: str) -> tuple[str, int] | None:
 
 
 def _callgrind(solver: str, case: Path) -> dict[str, int]:
+    """Inclusive instructions of every function of one run, and its U iterations."""
     out = case / "callgrind.out"
-    subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", solver],
-                   cwd=case, check=True, capture_output=True)
+    log = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", solver],
+                         cwd=case, check=True, capture_output=True, text=True).stdout
     text = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100",
                            str(out)], check=True, capture_output=True, text=True).stdout
-    counts: dict[str, int] = {}
+    counts: dict[str, int] = {"U iterations": rb._iterations(log, "U[xyz]")}
     for line in text.splitlines():
         if "PROGRAM TOTALS" in line:
             counts["PROGRAM TOTALS"] = int(line.split()[0].replace(",", ""))

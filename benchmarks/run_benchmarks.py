@@ -31,6 +31,7 @@ import subprocess
 import sys
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
+import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -140,8 +141,14 @@ def _run(v: Variant, case: Path, steps: int) -> Run:
     if proc.returncode != 0:
         raise RuntimeError(f"{v.name} failed in {case}:\n{proc.stdout[-1500:]}{proc.stderr[-1500:]}")
     rss = float(re.search(r"MAXRSS (\d+)", proc.stderr).group(1)) / 1024
+    # From the end of the first step to the end of the last: the first step carries
+    # one-off work (the mesh's demand-driven geometry, Open MPI's connections), which
+    # made a 20-step 2-rank run of the small chute 15 % slower per step
+    clocks = [float(t) for t in re.findall(r"ExecutionTime = ([\d.e+-]+) s", proc.stdout)]
+    per_step = (clocks[-1] - clocks[0]) / (len(clocks) - 1)
+    # The linear solves' share of the time loop, from OpenFOAM's profiling
     loop, solves = _profiling(case)
-    return Run(loop / steps, solves / steps,
+    return Run(per_step, per_step * solves / loop,
                _iterations(proc.stdout, "U[xyz]") / steps, _iterations(proc.stdout, "p_rgh") / steps,
                rss if v.ranks == 1 else float("nan"))
 
@@ -393,9 +400,16 @@ def instruction_counts() -> pd.DataFrame:
     collapse = {v.name: v for v in variants((100, 50))}
     names = ["interFoam-Newtonian", "interFoam-muI", "granularInterFoam-Jop-cap",
              "granularInterFoam-Jop-ChauchatMedale", "granularInterFoam-BarkerGray-cap"]
+    # The momentum matrix's stiffness is set by the viscosity cap: the collapse's etaMax
+    # (50 Pa s) a tenth and ten times
+    jop = collapse["granularInterFoam-Jop-cap"]
+    stiffness = [dataclasses.replace(jop, name=f"granularInterFoam-Jop-cap-etaMax{eta_max}",
+                                     settings={**jop.settings, "etaMax": eta_max})
+                 for eta_max in ("5", "500")]
     chute, chute_dt = profile_steps._variants("chute", None)
     tables = [("column collapse 100 x 50", profile_steps.per_step(
-                  [collapse[n] for n in names], 1e-4, (5, 15)), "interFoam-Newtonian"),
+                  [collapse[n] for n in names] + stiffness, 1e-4, (5, 15)),
+               "interFoam-Newtonian"),
               ("3D chute 25 600 cells, no-slip walls", profile_steps.per_step(
                   chute, chute_dt, (3, 8)), chute[1].name)]
     rows = []
@@ -407,7 +421,9 @@ def instruction_counts() -> pd.DataFrame:
         ref_total, ref_u, ref_rest = split(reference)
         for name in table.columns:
             total, u, rest = split(name)
+            u_its = table.loc["U iterations", name] if "U iterations" in table.index else float("nan")
             rows.append({"case": case, "variant": name, "M instr/step": total / 1e6,
+                         "U iterations/step": u_its,
                          "U solve M/step": u / 1e6, "other M/step": rest / 1e6,
                          "ratio": total / ref_total, "ratio without the U solve": rest / ref_rest})
     return pd.DataFrame(rows)
@@ -495,11 +511,13 @@ def main(argv: list[str]) -> int:
         PROJECT / "benchmarks" / "RESULTS.md", "granularInterFoam benchmarks",
         tables=tables,
         notes=[f"Machine: {machine()}.",
-               "Time per step: wall time of the time loop (start-up excluded) from OpenFOAM's "
-               "profiling (controlDict profiling, the master's in parallel), divided by the "
-               "steps; 'linear solvers' is the part inside fvMatrix::solve (U, p_rgh and the "
-               "alpha predictor), 'other' the rest: assembly, the rheology, MULES, "
-               "diagnostics. 'ratio' compares the whole step with the stock interFoam run of "
+               "Time per step: the solver's ExecutionTime from the end of the first step to "
+               "the end of the last (start-up and the first step's one-off work excluded; "
+               "the master's CPU time, which is the wall time: serial runs do not wait and "
+               "Open MPI's ranks busy-poll), divided by the steps; 'linear solvers' is the "
+               "share of OpenFOAM's profiling (controlDict profiling) spent inside "
+               "fvMatrix::solve (U, p_rgh and the alpha predictor), 'other' the rest: "
+               "assembly, the rheology, MULES, diagnostics. 'ratio' compares the whole step with the stock interFoam run of "
                "the table, 'ratio of other' the part outside the linear solvers. Peak RSS "
                "of serial runs (GNU time).",
                "The linear solves differ in iterations, not in settings (the same "

@@ -66,6 +66,34 @@ def test_static_layer_with_cells_along_the_slope(tutorial) -> None:
     assert abs(history["maxMagU"].to_numpy()[-1] - creep) < 1e-2 * creep
 
 
+def test_steady_profile_independent_of_stress_implicit_factor(tutorial) -> None:
+    """stressImplicitFactor 2 (twice the viscosity implicit, the excess taken back
+    explicitly) settles, more slowly, on the Bagnold profile: within 2e-3 (L2) at 12 s and
+    within 1 % of u(h) of the factor-1 run. Without the explicit part the layer would
+    settle at half the velocity.
+
+    Measured: L2 7.2e-4 for factor 2 (the same at 24 s; 2.5e-3 at 6 s, still settling),
+    u(h) 0.4075 against 0.4094; the factor-1 run's steady L2 is 3.9e-4. The two steady
+    states differ slightly because the SIMPLEC face flux depends on 1/A, which the
+    implicit share changes.
+    """
+    profiles = []
+    for factor in (1, 2):
+        case = tutorial("inclinedPlane", **{**COARSE, "endTime": 12, "writeInterval": 12})
+        case = case.rename(case.parent / f"factor{factor}")
+        properties = case / "constant" / "granularProperties"
+        text = properties.read_text()
+        assert "stressImplicitFactor    1;" in text
+        properties.write_text(text.replace("stressImplicitFactor    1;",
+                                           f"stressImplicitFactor    {factor};"))
+        run(["granularInterFoam"], cwd=case)
+        result, _ = inclined_plane.evaluate(case)
+        assert result.u_l2 < 2e-3, (factor, result)
+        profiles.append(foamio.read_sets(case, "profile")["U_0"].to_numpy())
+    one, two = profiles
+    assert np.max(np.abs(one - two)) < 1e-2 * np.max(np.abs(one))
+
+
 def test_steady_profile_independent_of_etaMax(tutorial) -> None:
     """etaMax 50 -> 5000 Pa s changes the steady u(z) by less than 1e-3 of u(h)."""
     profiles = []

@@ -56,22 +56,23 @@ fvVectorMatrix UEqn
       ? fvm::laplacian(muf, U)
       : fvm::laplacian(stressImplicitFactor*muf, U)
     )
-  - fvc::div
-    (
-        mu*dev2(T(rheology.gradU())),   // grad(U) of this corrector
-        "div(((rho*nuEff)*dev2(T(grad(U)))))"     // interFoam's scheme name
-    )
- ==
-    fvOptions(rho, U)
 );
 
 if (stressImplicitFactor != 1)
 {
     // The implicit excess over the true viscosity, taken back explicitly.
-    // Skipped at the default factor 1: a Laplacian of U with its
-    // non-orthogonal correction (a gradient of U) costs 3 % of a step
+    // Skipped at the default factor 1, where it is zero but cost a Laplacian
+    // of U with its non-orthogonal correction (benchmarks/results/profile.md)
     UEqn += fvc::laplacian((stressImplicitFactor - 1)*muf, U);
 }
+
+UEqn -= fvc::div
+(
+    mu*dev2(T(rheology.gradU())),   // grad(U) of this corrector
+    "div(((rho*nuEff)*dev2(T(grad(U)))))"     // interFoam's scheme name
+);
+
+UEqn -= fvOptions(rho, U);
 
 UEqn.relax();
 

@@ -24,10 +24,13 @@ Description
       viscosity need not limit the time step: the implicit Laplacian carries
       stressImplicitFactor (default 1, interFoam's treatment) times the
       viscosity, the excess is removed explicitly, the transpose part is
-      explicit. At steady state the stress is exact for any factor. A factor
+      explicit. At steady state the stress is exact for any factor; the
+      SIMPLEC face flux depends on 1/A, which the factor changes, so that
+      the inclined plane's steady u(h) moves by 0.5 % at factor 2. A factor
       2 damps every mode of a frozen-viscosity linear analysis but was seen
-      to smear the free surface during the start-up of the inclined plane:
-      it is offered for experiments, not as the default.
+      to smear the free surface during the start-up of the inclined plane
+      and settles more slowly: it is offered for experiments, not as the
+      default.
     - The face viscosity of the stress is, by default, the granular law
       evaluated on each face (granularRheology::etaFace(): face strain rate,
       interpolated pGrain), blended with the ambient fluid's by the face
@@ -58,6 +61,11 @@ Description
       jumped by 1e5 Pa). The flux uses 1/(A - H1); the cell velocity 1/A,
       since with 1/(A - H1) a pressure imbalance at the free surface relaxed
       only at rAU/rAtU ~ 1e-10 per corrector.
+    - Cell values of face fluxes (the momentum predictor's pressure and face
+      forces, the corrected velocity) as fvc::reconstruct, with the mesh's
+      part of it kept from step to step (fluxReconstruction): the mesh is
+      static. The same bits, fewer instructions per step
+      (benchmarks/results/profile.md).
     - Hydrostatic initialisation: a uniform initial p_rgh is replaced by the
       one balancing the weight of the initial phase distribution, so the
       first step's grain pressure is right (with pGrain = pMin in the first

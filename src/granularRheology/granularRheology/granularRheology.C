@@ -172,13 +172,10 @@ void Foam::granularRheology::update()
     gradU_ = fvc::grad(U_);
 
     strainRate(gradU_.primitiveField(), gammaDot_.primitiveFieldRef());
-    forAll(gammaDot_.boundaryField(), patchi)
+    auto& gammaDotBf = gammaDot_.boundaryFieldRef();
+    forAll(gammaDotBf, patchi)
     {
-        strainRate
-        (
-            gradU_.boundaryField()[patchi],
-            gammaDot_.boundaryFieldRef()[patchi]
-        );
+        strainRate(gradU_.boundaryField()[patchi], gammaDotBf[patchi]);
     }
 
     evaluate
@@ -279,7 +276,9 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::etaFace() const
     // normal part replaced by the corrected snGrad (the difference across the
     // face plus the non-orthogonal correction from the same gradient). One
     // pass over the faces: the field algebra of the same formulas made eight
-    // temporary face fields, three of them tensors, and cost 5 % of a 3D step
+    // temporary face fields, three of them tensors. The values are those of
+    // that algebra to the last bit where the compiler does not contract a*b + c
+    // into fused multiply-adds (x86-64 Gcc without -mfma, the default build)
     const surfaceScalarField& weights = mesh.weights();
     const surfaceScalarField& deltaCoeffs = mesh.nonOrthDeltaCoeffs();
     const surfaceVectorField& corrVecs = mesh.nonOrthCorrectionVectors();
@@ -357,12 +356,15 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::etaFace() const
         const fvPatchVectorField& Up = U_.boundaryField()[patchi];
         const fvPatchTensorField& gradUp = gradU_.boundaryField()[patchi];
         const fvPatchScalarField& pp = pGrain_.boundaryField()[patchi];
-        const vectorField nf(Sf.boundaryField()[patchi]/magSf.boundaryField()[patchi]);
+        const vectorField nf
+        (
+            Sf.boundaryField()[patchi]/magSf.boundaryField()[patchi]
+        );
 
         tensorField gradUf;
         vectorField snGradU;
         scalarField pGrainf;
-        if (gradUp.coupled())
+        if (mesh.boundary()[patchi].coupled())
         {
             const scalarField& w = weights.boundaryField()[patchi];
             gradUf =

@@ -11,17 +11,34 @@ License
 #include "fvcSurfaceIntegrate.H"
 #include "extrapolatedCalculatedFvPatchFields.H"
 
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::IOobject Foam::fluxReconstruction::cacheIO
+(
+    const fvMesh& mesh,
+    const word& name
+)
+{
+    // Not registered: a writeObjects function object must not find them
+    return IOobject
+    (
+        "fluxReconstruction:" + name,
+        mesh.time().timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::fluxReconstruction::fluxReconstruction(const fvMesh& mesh)
 :
     mesh_(mesh),
-    nf_("fluxReconstruction:nf", mesh.Sf()/mesh.magSf()),
-    invSum_
-    (
-        "fluxReconstruction:invSum",
-        inv(fvc::surfaceSum(nf_*mesh.Sf()))
-    )
+    nf_(cacheIO(mesh, "nf"), mesh.Sf()/mesh.magSf()),
+    invSum_(cacheIO(mesh, "invSum"), inv(fvc::surfaceSum(nf_*mesh.Sf())))
 {}
 
 
@@ -30,6 +47,14 @@ Foam::fluxReconstruction::fluxReconstruction(const fvMesh& mesh)
 Foam::tmp<Foam::volVectorField>
 Foam::fluxReconstruction::reconstruct(const surfaceScalarField& phi) const
 {
+    if (mesh_.changing())
+    {
+        FatalErrorInFunction
+            << "The mesh moves or changes: the kept normals and inverse "
+            << "tensors of fvc::reconstruct would be stale. This solver needs "
+            << "a static mesh." << exit(FatalError);
+    }
+
     auto tU = tmp<volVectorField>::New
     (
         IOobject

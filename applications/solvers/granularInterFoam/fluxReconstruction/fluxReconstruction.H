@@ -16,12 +16,12 @@ Description
     \endverbatim
     with the mesh's part, n_f and the inverse tensor, kept from one call to
     the next. fvc::reconstruct builds both again on every call, which made
-    up two thirds of its cost (three calls a time step, 7 % of a column
-    collapse step, benchmarks/results/profile.md). The mesh must not move
-    or change: the solver's mesh is static.
+    up two thirds of its cost (three calls a time step; the counts are in
+    benchmarks/results/profile.md). The mesh must not move or change: the
+    solver's mesh is static, and a changing mesh stops the run.
 
-    The result is the same to the last bit (the same operations in the same
-    order), with extrapolatedCalculated patches, as fvc::reconstruct.
+    The result is the same to the last bit as v1912's fvc::reconstruct (the
+    same operations in the same order), with extrapolatedCalculated patches.
 
 Usage
     \verbatim
@@ -53,6 +53,7 @@ class fluxReconstruction
 {
     // Private Data
 
+        //- The static mesh the cache belongs to
         const fvMesh& mesh_;
 
         //- Unit face normals, Sf/magSf
@@ -60,6 +61,12 @@ class fluxReconstruction
 
         //- inv(sum_f nf Sf) of every cell
         const volTensorField invSum_;
+
+
+    // Private Member Functions
+
+        //- IOobject of an unregistered cache field
+        static IOobject cacheIO(const fvMesh& mesh, const word& name);
 
 
 public:
