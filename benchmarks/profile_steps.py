@@ -44,7 +44,8 @@ REPORTED = (
     r"^Foam::fvMatrix<double>::solveSegregated\(",
     r"^Foam::fvMatrix<Foam::Vector<double> >::solveSegregated\(",
     r"^Foam::MULES::",
-    r"^Foam::fvc::reconstruct<double>",
+    r"Foam::fvc::reconstruct<double>\(Foam::GeometricField",
+    r"^Foam::fluxReconstruction::reconstruct\(Foam::GeometricField",
     r"^Foam::fv::gaussGrad<Foam::Vector<double> >::calcGrad",
     r"^Foam::fv::gaussGrad<double>::calcGrad",
     r"^Foam::fv::correctedSnGrad<Foam::Vector<double> >::correction",
@@ -77,6 +78,14 @@ def _function(line: str) -> tuple[str, int] | None:
     file, _, func = where.partition(":")
     name = func if func and func != "main" else where
     return name, int(m.group(1).replace(",", ""))
+
+
+def _short(name: str) -> str:
+    """The function without a leading return type (``Foam::tmp<...> Foam::fvc::f(...)``)."""
+    if name.startswith(("Foam::tmp<", "void ")) and "(" in name:
+        head, _, args = name.partition("(")
+        return head.rsplit(" ", 1)[-1] + "(" + args
+    return name
 
 
 def _callgrind(solver: str, case: Path) -> dict[str, int]:
@@ -147,12 +156,14 @@ def main(argv: list[str]) -> int:
 
     if BASELINE.exists() and args.case == "collapse":
         before = pd.read_csv(BASELINE, index_col=0)[granular]
-        table.insert(1, f"{granular} at {BASELINE_COMMIT}", before.reindex(table.index))
+        # The union: functions no longer called show 0 now, new ones 0 before
+        table = table.reindex(table.index.union(before.index)).fillna(0.0)
+        table.insert(1, f"{granular} at {BASELINE_COMMIT}", before.reindex(table.index).fillna(0.0))
     total = table.loc["PROGRAM TOTALS"]
     rows = []
     for pattern in ("^PROGRAM TOTALS$",) + REPORTED:
         for name in table.index[table.index.str.contains(pattern, regex=True)]:
-            label = "one time step" if name == "PROGRAM TOTALS" else f"`{name[:110]}`"
+            label = "one time step" if name == "PROGRAM TOTALS" else f"`{_short(name)[:110]}`"
             rows.append({"function": label, **{
                 f"{c} [M instr/step]": table.loc[name, c] / 1e6 for c in table.columns}})
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=rb.PROJECT,
@@ -175,6 +186,9 @@ def main(argv: list[str]) -> int:
         f"{total[granular] / total[stock]:.3f}"
         + (f" ({total.iloc[1] / total[stock]:.3f} at {BASELINE_COMMIT})."
            if len(table.columns) > 2 else "."),
+        "",
+        "U iterations per step (all components, same fvSolution): "
+        + ", ".join(f"{table.loc['U iterations', c]:g} {c}" for c in (granular, stock)) + ".",
         "",
     ]
     (rb.RESULTS / f"profile{suffix}.md").write_text("\n".join(lines))
