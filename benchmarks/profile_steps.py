@@ -152,6 +152,11 @@ def main(argv: list[str]) -> int:
     rb.RESULTS.mkdir(parents=True, exist_ok=True)
     suffix = "" if args.case == "collapse" else f"_{args.case}"
     granular, stock = table.columns[:2]
+    # Functions above 0.05 % of a step in either solver: the thousands below are noise
+    # for this purpose and made the csv 3.5 MB
+    shown = (table.abs().max(axis=1) >= 5e-4 * table.loc["PROGRAM TOTALS"].max()) \
+        | table.index.isin(["PROGRAM TOTALS", "U iterations"])
+    table = table[shown]
     table.sort_values(granular, ascending=False).to_csv(rb.RESULTS / f"profile_per_step{suffix}.csv")
 
     if BASELINE.exists() and args.case == "collapse":
