@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -130,6 +131,7 @@ def per_step(variants: list[rb.Variant], dt: float, steps: tuple[int, int]) -> p
             # No write at the end: the two runs' writes differ in content, not per step
             rb._foam_set(case_dir, "system/controlDict", "writeInterval", "1e6")
             runs.append(_callgrind(v.solver, case_dir))
+            shutil.rmtree(case_dir)  # a scratch copy, with its callgrind output
         first, second = runs
         columns[v.name] = {f: (second[f] - first.get(f, 0)) / (steps[1] - steps[0])
                          for f in second}

@@ -172,10 +172,10 @@ def throughput_ceiling(v: Variant, repeats: int, steps: int, dt: float) -> dict[
     bandwidth and caches, or two virtual cores on one physical core)."""
     alone, together = [], []
     for repeat in range(repeats):
+        case = _prepare(v, steps, dt, f"ceiling{repeat}-0")
+        alone.append(_run(v, case, steps).per_step)
+        shutil.rmtree(case)
         cases = [_prepare(v, steps, dt, f"ceiling{repeat}-{i}") for i in range(2)]
-        alone.append(_run(v, cases[0], steps).per_step)
-        shutil.rmtree(cases[0])
-        cases[0] = _prepare(v, steps, dt, f"ceiling{repeat}-0")
         with ThreadPoolExecutor(2) as pool:
             both = list(pool.map(lambda c: _run(v, c, steps).per_step, cases))
         together.append(sum(both) / 2)
@@ -386,9 +386,8 @@ def time_to_solution(repeats: int) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-#: Momentum (U) and scalar (p_rgh, alpha) linear solves in callgrind's function names
+#: The momentum (U) linear solve in callgrind's function names
 U_SOLVE = "Foam::fvMatrix<Foam::Vector<double> >::solveSegregated(Foam::dictionary const&)"
-SCALAR_SOLVE = "Foam::fvMatrix<double>::solveSegregated(Foam::dictionary const&)"
 
 
 def instruction_counts() -> pd.DataFrame:
@@ -418,7 +417,7 @@ def instruction_counts() -> pd.DataFrame:
             total = table.loc["PROGRAM TOTALS", name]
             u = table.loc[U_SOLVE, name] if U_SOLVE in table.index else 0.0
             return total, u, total - u
-        ref_total, ref_u, ref_rest = split(reference)
+        ref_total, _, ref_rest = split(reference)
         for name in table.columns:
             total, u, rest = split(name)
             u_its = table.loc["U iterations", name] if "U iterations" in table.index else float("nan")

@@ -84,7 +84,7 @@ void Foam::granularRheology::strainRate
     // temporary fields (a symmTensor one) per call
     forAll(gammaDot, i)
     {
-        gammaDot[i] = sqrt(2.0)*mag(symm(gradU[i]));
+        gammaDot[i] = strainRate(gradU[i]);
     }
 }
 
@@ -292,8 +292,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::etaFace() const
         const vector& snGradU
     )
     {
-        return
-            sqrt(2.0)*mag(symm(gradUf + nf*(snGradU - (nf & gradUf))));
+        return strainRate(gradUf + nf*(snGradU - (nf & gradUf)));
     };
 
     auto tetaf = tmp<surfaceScalarField>::New

@@ -174,7 +174,13 @@ private:
         //- Cell statistics of the current fields
         void updateStatistics();
 
-        //- sqrt(2) |symm(gradU)| of every value
+        //- The strain rate sqrt(2) |symm(gradU)| of a velocity gradient
+        static scalar strainRate(const tensor& gradU)
+        {
+            return sqrt(2.0)*mag(symm(gradU));
+        }
+
+        //- The strain rate of every value
         static void strainRate(const tensorField& gradU, scalarField& gammaDot);
 
         //- Make a registered scalar field (not written until read())
