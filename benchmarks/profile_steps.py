@@ -28,6 +28,7 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import run_benchmarks as rb  # noqa: E402
 from granular_validation import report  # noqa: E402
+from granular_validation.caseinfo import set_entry  # noqa: E402
 
 #: The commit that profile_baseline.csv was measured on: before the hot-path changes
 #: (the zero explicit Laplacian skipped, the reconstruction's mesh part kept)
@@ -129,7 +130,7 @@ def per_step(variants: list[rb.Variant], dt: float, steps: tuple[int, int]) -> p
         for n in steps:
             case_dir = rb._prepare(v, n, dt, f"profile{n}")
             # No write at the end: the two runs' writes differ in content, not per step
-            rb._foam_set(case_dir, "system/controlDict", "writeInterval", "1e6")
+            set_entry(case_dir, "system/controlDict", "writeInterval", "1e6")
             runs.append(_callgrind(v.solver, case_dir))
             shutil.rmtree(case_dir)  # a scratch copy, with its callgrind output
         first, second = runs

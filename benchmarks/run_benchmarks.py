@@ -40,6 +40,7 @@ import pandas as pd
 PROJECT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(PROJECT / "validation"))
 from granular_validation import report  # noqa: E402
+from granular_validation.caseinfo import set_entry  # noqa: E402
 from granular_validation.study import prepare  # noqa: E402
 
 TUTORIALS = PROJECT / "tutorials" / "granularInterFoam"
@@ -61,11 +62,6 @@ class Variant:
     edits: tuple[tuple[str, str, str], ...] = ()
 
 
-def _foam_set(case: Path, file: str, entry: str, value: str) -> None:
-    subprocess.run(["foamDictionary", "-entry", entry, "-set", value, file], cwd=case,
-                   check=True, capture_output=True)
-
-
 def _prepare(v: Variant, steps: int, dt: float, tag: str) -> Path:
     case = WORK / f"{v.name}-{tag}"
     if case.exists():
@@ -73,13 +69,13 @@ def _prepare(v: Variant, steps: int, dt: float, tag: str) -> Path:
     prepare(TUTORIALS / v.tutorial, case, v.settings)
     for entry, value in (("adjustTimeStep", "no"), ("deltaT", f"{dt:g}"),
                          ("endTime", f"{steps * dt:.10g}"), ("writeInterval", f"{steps * dt:.10g}")):
-        _foam_set(case, "system/controlDict", entry, value)
-    _foam_set(case, "system/controlDict", "functions", "{}")
-    _foam_set(case, "system/controlDict", "profiling", PROFILING)
+        set_entry(case, "system/controlDict", entry, value)
+    set_entry(case, "system/controlDict", "functions", "{}")
+    set_entry(case, "system/controlDict", "profiling", PROFILING)
     for entry, value in v.transport.items():
-        _foam_set(case, "constant/transportProperties", entry, value)
+        set_entry(case, "constant/transportProperties", entry, value)
     for file, entry, value in v.edits:
-        _foam_set(case, file, entry, value)
+        set_entry(case, file, entry, value)
     if v.ranks > 1:
         subprocess.run(["decomposePar", "-force"], cwd=case, check=True, capture_output=True)
     return case
@@ -300,7 +296,7 @@ def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFra
             shutil.rmtree(case)
         prepare(TUTORIALS / v.tutorial, case, {**v.settings, "endTime": f"{CHUTE_WINDOW:g}",
                                                "writeInterval": f"{CHUTE_WINDOW:g}"})
-        _foam_set(case, "system/controlDict", "functions", "{}")
+        set_entry(case, "system/controlDict", "functions", "{}")
         subprocess.run(["decomposePar", "-force"], cwd=case, check=True, capture_output=True)
         proc = subprocess.run(["mpirun", "-np", "2", v.solver, "-parallel"], cwd=case,
                               capture_output=True, text=True)
@@ -353,7 +349,7 @@ def time_to_solution(repeats: int) -> pd.DataFrame:
                     {"nz": str(TTS_NZ), "nzAir": str(TTS_NZ // 4), "endTime": "8",
                      "writeInterval": "0.1", **settings})
             for file, entry, value in edits:
-                _foam_set(case, file, entry, value)
+                set_entry(case, file, entry, value)
             proc = subprocess.run(["granularInterFoam"], cwd=case, capture_output=True, text=True)
             if proc.returncode != 0:
                 failed.add(name)

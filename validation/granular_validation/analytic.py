@@ -5,9 +5,11 @@ Everything the validation compares against lives here, each formula written once
 * friction laws mu(I): Jop et al. (2006), the three-term law with a high-I
   term mu_inf, and the partially regularised law of Barker & Gray (2017);
 * the well-posedness criterion of Barker et al. (2015) and its roots;
-* the steady uniform (Bagnold) flow on a rough incline (design.md §1.2);
-* the flow rule of Pouliquen (1999) and its equivalence with mu(I) (§1.3);
-* the confined heap flow with sidewall friction (SSH, §1.4).
+* the steady uniform (Bagnold) flow on a rough incline (GDR MiDi 2004);
+* the flow rule of Pouliquen (1999) and its equivalence with mu(I) (Jop et al. JFM 2005);
+* the confined heap flow with sidewall friction (SSH; Taberlet et al. PRL 2003).
+
+The equations are those of doc/theory.md §2 and §4.
 
 Conventions
 -----------
@@ -17,6 +19,10 @@ radians.  The solver subtracts the ambient fluid's hydrostatic pressure, so the
 pressure the grains feel in a layer at rest in air of density ``rho_ambient`` is
 ``(rho_g - rho_ambient) g cos(theta) (h - z)``: every pressure/velocity formula takes an
 optional ``rho_ambient`` (0 gives the textbook formulas).
+
+A function of more than four parameters takes them keyword-only, after the coordinate or
+the main argument (``bagnold_velocity(z, h=..., theta=..., ...)``): a call cannot swap
+two of them (``rho_s`` and ``phi``, ``W`` and ``theta``) and still run.
 
 All functions are vectorised over numpy arrays and return a numpy scalar for scalar input.
 No scipy: roots are found with the bisection written below.
@@ -121,7 +127,7 @@ def _log_bisect(f: Callable[[float], float], a: float, b: float) -> float:
 
 
 def mu_jop(I: npt.ArrayLike, mus: float, mu2: float, I0: float) -> FloatOrArray:
-    """Friction law of Jop, Forterre & Pouliquen (Nature 2006), design.md §1.1.
+    """Friction law of Jop, Forterre & Pouliquen (Nature 2006).
 
     ``mu(I) = mus + (mu2 - mus) / (I0/I + 1) = mus + (mu2 - mus) I / (I0 + I)``;
     the second form is used so that ``mu(0) = mus`` exactly.
@@ -137,7 +143,7 @@ def dmu_jop(I: npt.ArrayLike, mus: float, mu2: float, I0: float) -> FloatOrArray
 
 
 def mu_extended(
-    I: npt.ArrayLike, mus: float, mu2: float, I0: float, mu_inf: float
+    I: npt.ArrayLike, *, mus: float, mu2: float, I0: float, mu_inf: float
 ) -> FloatOrArray:
     """Three-term law with a high-I friction term (Barker & Gray, JFM 2017, eq. for I >= I1N).
 
@@ -149,7 +155,7 @@ def mu_extended(
 
 
 def dmu_extended(
-    I: npt.ArrayLike, mus: float, mu2: float, I0: float, mu_inf: float
+    I: npt.ArrayLike, *, mus: float, mu2: float, I0: float, mu_inf: float
 ) -> FloatOrArray:
     """Derivative of :func:`mu_extended`:
     ``mu'(I) = (mu2 - mus) I0 / (I0 + I)^2 + mu_inf I (2 I0 + I) / (I0 + I)^2``."""
@@ -163,7 +169,7 @@ def well_posedness_criterion(
     """Criterion of Barker, Schaeffer, Bohorquez & Gray (JFM 2015) for the incompressible mu(I) law.
 
     ``C(I) = 4 X^2 - 4 X + mu^2 (1 - X/2)^2`` with ``X = I mu'(I) / mu(I)``;
-    the equations are well posed where ``C < 0`` (design.md §1.1).
+    the equations are well posed where ``C < 0`` (Barker et al. JFM 2015).
     """
     i = _nonnegative(I, "I")
     m = np.asarray(mu(i), dtype=float)
@@ -174,6 +180,7 @@ def well_posedness_criterion(
 def criterion_roots(
     mu: ScalarFunction,
     dmu: ScalarFunction,
+    *,
     I_min: float = I_SCAN_MIN,
     I_max: float = I_SCAN_MAX,
     n_scan: int = 4000,
@@ -198,6 +205,7 @@ def criterion_roots(
 def well_posed_intervals(
     mu: ScalarFunction,
     dmu: ScalarFunction,
+    *,
     I_min: float = I_SCAN_MIN,
     I_max: float = I_SCAN_MAX,
     n_scan: int = 4000,
@@ -206,7 +214,7 @@ def well_posed_intervals(
 
     An interval touching a scan end is clipped at ``I_min`` / ``I_max``.
     """
-    roots = criterion_roots(mu, dmu, I_min, I_max, n_scan)
+    roots = criterion_roots(mu, dmu, I_min=I_min, I_max=I_max, n_scan=n_scan)
     edges = [I_min, *roots, I_max]
     out = []
     for lo, hi in zip(edges[:-1], edges[1:]):
@@ -219,6 +227,7 @@ def well_posed_intervals(
 def well_posed_range(
     mu: ScalarFunction,
     dmu: ScalarFunction,
+    *,
     I_min: float = I_SCAN_MIN,
     I_max: float = I_SCAN_MAX,
     n_scan: int = 4000,
@@ -228,25 +237,25 @@ def well_posed_range(
     Raises ``ValueError`` if the law is well posed on zero or several intervals of the
     scan range.  For the Jop law both ends are roots of C (ill posed at low and high I).
     """
-    intervals = well_posed_intervals(mu, dmu, I_min, I_max, n_scan)
+    intervals = well_posed_intervals(mu, dmu, I_min=I_min, I_max=I_max, n_scan=n_scan)
     if len(intervals) != 1:
         raise ValueError(f"expected one well-posed interval, found {intervals}")
     return intervals[0]
 
 
 def barker_gray_constants(
-    mus: float, mu2: float, I0: float, mu_inf: float, alpha: float
+    *, mus: float, mu2: float, I0: float, mu_inf: float, alpha: float
 ) -> tuple[float, float]:
     """Constants ``(I1N, A_minus)`` of the partially regularised law (Barker & Gray, JFM 2017).
 
     ``I1N`` is the lower root of the well-posedness criterion C(I) of the three-term law
-    :func:`mu_extended` (design.md §1.1) and
+    :func:`mu_extended` and
     ``A_minus = I1N exp[alpha (I0 + I1N)^2 / (mus I0 + mu2 I1N + mu_inf I1N^2)^2]``,
     which makes mu continuous at ``I1N``: ``ln(A_minus/I1N) = alpha / mu(I1N)^2``.
     """
     I1N = well_posed_range(
-        lambda i: mu_extended(i, mus, mu2, I0, mu_inf),
-        lambda i: dmu_extended(i, mus, mu2, I0, mu_inf),
+        lambda i: mu_extended(i, mus=mus, mu2=mu2, I0=I0, mu_inf=mu_inf),
+        lambda i: dmu_extended(i, mus=mus, mu2=mu2, I0=I0, mu_inf=mu_inf),
     )[0]
     mu_1N = (mus * I0 + mu2 * I1N + mu_inf * I1N**2) / (I0 + I1N)
     A_minus = I1N * math.exp(alpha / mu_1N**2)
@@ -255,6 +264,7 @@ def barker_gray_constants(
 
 def mu_barker_gray(
     I: npt.ArrayLike,
+    *,
     mus: float,
     mu2: float,
     I0: float,
@@ -263,13 +273,13 @@ def mu_barker_gray(
     I1N: float,
     A_minus: float,
 ) -> FloatOrArray:
-    """Partially regularised mu(I) of Barker & Gray (JFM 2017), design.md §1.1.
+    """Partially regularised mu(I) of Barker & Gray (JFM 2017).
 
     ``mu = sqrt(alpha / ln(A_minus / I))`` for ``I < I1N`` (so ``mu(0) = 0``) and
     :func:`mu_extended` for ``I >= I1N``.  ``I1N, A_minus`` from :func:`barker_gray_constants`.
     """
     i = _nonnegative(I, "I")
-    high = np.asarray(mu_extended(i, mus, mu2, I0, mu_inf))
+    high = np.asarray(mu_extended(i, mus=mus, mu2=mu2, I0=I0, mu_inf=mu_inf))
     with np.errstate(divide="ignore", invalid="ignore"):  # unused where i >= I1N
         low = np.sqrt(alpha / np.log(A_minus / i))
     return _out(np.where(i >= I1N, high, low))
@@ -277,6 +287,7 @@ def mu_barker_gray(
 
 def dmu_barker_gray(
     I: npt.ArrayLike,
+    *,
     mus: float,
     mu2: float,
     I0: float,
@@ -291,8 +302,9 @@ def dmu_barker_gray(
     I = 0); for ``I >= I1N``: :func:`dmu_extended`.  The derivative jumps at ``I1N``.
     """
     i = _nonnegative(I, "I")
-    high = np.asarray(dmu_extended(i, mus, mu2, I0, mu_inf))
-    m = np.asarray(mu_barker_gray(i, mus, mu2, I0, mu_inf, alpha, I1N, A_minus))
+    high = np.asarray(dmu_extended(i, mus=mus, mu2=mu2, I0=I0, mu_inf=mu_inf))
+    m = np.asarray(mu_barker_gray(i, mus=mus, mu2=mu2, I0=I0, mu_inf=mu_inf, alpha=alpha,
+                                  I1N=I1N, A_minus=A_minus))
     with np.errstate(divide="ignore", invalid="ignore"):
         low = np.where(i > 0, m**3 / (2 * alpha * i), np.inf)
     return _out(np.where(i >= I1N, high, low))
@@ -307,7 +319,7 @@ def inverse_mu_jop(mu: npt.ArrayLike, mus: float, mu2: float, I0: float) -> Floa
 
 
 def inverse_mu_extended(
-    mu: npt.ArrayLike, mus: float, mu2: float, I0: float, mu_inf: float
+    mu: npt.ArrayLike, *, mus: float, mu2: float, I0: float, mu_inf: float
 ) -> FloatOrArray:
     """Inverse of :func:`mu_extended` for ``mu >= mus``.
 
@@ -395,13 +407,19 @@ class BarkerGrayLaw:
     A_minus: float = field(init=False)
 
     def __post_init__(self) -> None:
-        I1N, A_minus = barker_gray_constants(self.mus, self.mu2, self.I0, self.mu_inf, self.alpha)
+        I1N, A_minus = barker_gray_constants(mus=self.mus, mu2=self.mu2, I0=self.I0,
+                                             mu_inf=self.mu_inf, alpha=self.alpha)
         object.__setattr__(self, "I1N", I1N)
         object.__setattr__(self, "A_minus", A_minus)
 
     @property
-    def _params(self) -> tuple[float, ...]:
-        return (self.mus, self.mu2, self.I0, self.mu_inf, self.alpha, self.I1N, self.A_minus)
+    def _extended(self) -> dict[str, float]:
+        """The coefficients of the three-term law (the branch above I1N)."""
+        return {"mus": self.mus, "mu2": self.mu2, "I0": self.I0, "mu_inf": self.mu_inf}
+
+    @property
+    def _params(self) -> dict[str, float]:
+        return {**self._extended, "alpha": self.alpha, "I1N": self.I1N, "A_minus": self.A_minus}
 
     @property
     def mu_static(self) -> float:
@@ -411,24 +429,24 @@ class BarkerGrayLaw:
     @property
     def mu_1N(self) -> float:
         """mu(I1N), where the two branches meet."""
-        return float(mu_extended(self.I1N, self.mus, self.mu2, self.I0, self.mu_inf))
+        return float(mu_extended(self.I1N, **self._extended))
 
     @property
     def mu_breakpoints(self) -> tuple[float, ...]:
         return (self.mu_1N,)
 
     def mu(self, I: npt.ArrayLike) -> FloatOrArray:
-        return mu_barker_gray(I, *self._params)
+        return mu_barker_gray(I, **self._params)
 
     def dmu(self, I: npt.ArrayLike) -> FloatOrArray:
-        return dmu_barker_gray(I, *self._params)
+        return dmu_barker_gray(I, **self._params)
 
     def inverse(self, mu: npt.ArrayLike) -> FloatOrArray:
         """``I = A_minus exp(-alpha / mu^2)`` below ``mu(I1N)``,
         :func:`inverse_mu_extended` above."""
         m = _nonnegative(mu, "mu")
         upper = np.maximum(m, self.mu_1N)  # keeps the unused branch in its domain
-        high = np.asarray(inverse_mu_extended(upper, self.mus, self.mu2, self.I0, self.mu_inf))
+        high = np.asarray(inverse_mu_extended(upper, **self._extended))
         with np.errstate(divide="ignore"):
             low = self.A_minus * np.exp(-self.alpha / m**2)
         return _out(np.where(m >= self.mu_1N, high, low))
@@ -445,7 +463,7 @@ def invert_friction_law(
 
 
 # --------------------------------------------------------------------------------------
-# Steady uniform flow on a rough incline (Bagnold profile), design.md §1.2
+# Steady uniform flow on a rough incline (Bagnold profile; GDR MiDi 2004)
 # --------------------------------------------------------------------------------------
 
 
@@ -460,7 +478,7 @@ def buoyant_density(rho_s: float, phi: float, rho_ambient: float = 0.0) -> float
 def inertial_number(
     shear_rate: npt.ArrayLike, p: npt.ArrayLike, d: float, rho_s: float
 ) -> FloatOrArray:
-    """``I = |gammadot| d / sqrt(p / rho_s)`` (GDR MiDi 2004; design.md §1.1)."""
+    """``I = |gammadot| d / sqrt(p / rho_s)`` (GDR MiDi 2004)."""
     return _out(_nonnegative(shear_rate, "shear_rate") * d / np.sqrt(_nonnegative(p, "p") / rho_s))
 
 
@@ -475,7 +493,7 @@ def inertial_number_on_slope(theta: float, law: FrictionLaw | ScalarFunction) ->
     """Uniform inertial number of a steady layer on a slope: the root of ``mu(I) = tan(theta)``.
 
     For :class:`JopLaw` this is ``I_theta = I0 (tan theta - mus) / (mu2 - tan theta)``
-    (design.md §1.2); a law object uses its exact inverse, a plain callable ``mu(I)``
+    (GDR MiDi 2004); a law object uses its exact inverse, a plain callable ``mu(I)``
     (monotonically increasing) is inverted by bisection.  Raises ``ValueError`` when no
     steady flow exists (``tan theta <= mu_static`` or beyond the law's range).
     """
@@ -496,7 +514,7 @@ def _depth_coordinate(z: npt.ArrayLike, h: npt.ArrayLike) -> tuple[FloatArray, F
 
 
 def bagnold_pressure(
-    z: npt.ArrayLike, h: npt.ArrayLike, theta: float, rho_s: float, phi: float, g: float,
+    z: npt.ArrayLike, *, h: npt.ArrayLike, theta: float, rho_s: float, phi: float, g: float,
     rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """Grain pressure of the steady layer:
@@ -506,29 +524,30 @@ def bagnold_pressure(
 
 
 def bagnold_shear_stress(
-    z: npt.ArrayLike, h: npt.ArrayLike, theta: float, rho_s: float, phi: float, g: float,
+    z: npt.ArrayLike, *, h: npt.ArrayLike, theta: float, rho_s: float, phi: float, g: float,
     rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """Shear stress of the steady layer: ``tau = (phi rho_s - rho_ambient) g sin(theta) (h - z)``,
     so that ``tau / p = tan(theta)`` everywhere."""
-    p = np.asarray(bagnold_pressure(z, h, theta, rho_s, phi, g, rho_ambient))
+    p = np.asarray(bagnold_pressure(z, h=h, theta=theta, rho_s=rho_s, phi=phi, g=g,
+                                    rho_ambient=rho_ambient))
     return _out(p * math.tan(theta))
 
 
 def bagnold_shear_rate(
-    z: npt.ArrayLike, h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float, g: float,
-    I_theta: float, rho_ambient: float = 0.0,
+    z: npt.ArrayLike, *, h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float,
+    g: float, I_theta: float, rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """``du/dz = I_theta sqrt(p(z) / rho_s) / d`` with ``p`` from :func:`bagnold_pressure`."""
-    p = bagnold_pressure(z, h, theta, rho_s, phi, g, rho_ambient)
+    p = bagnold_pressure(z, h=h, theta=theta, rho_s=rho_s, phi=phi, g=g, rho_ambient=rho_ambient)
     return shear_rate_from_inertial_number(I_theta, p, d, rho_s)
 
 
 def bagnold_velocity(
-    z: npt.ArrayLike, h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float, g: float,
-    I_theta: float, rho_ambient: float = 0.0,
+    z: npt.ArrayLike, *, h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float,
+    g: float, I_theta: float, rho_ambient: float = 0.0,
 ) -> FloatOrArray:
-    """Bagnold velocity profile (no slip at z = 0, free surface at z = h), design.md §1.2.
+    """Bagnold velocity profile (no slip at z = 0, free surface at z = h).
 
     ``u(z) = (2/3) (I_theta / d) sqrt((phi rho_s - rho_ambient) g cos(theta) / rho_s)
     [h^{3/2} - (h - z)^{3/2}]``, the integral of :func:`bagnold_shear_rate`.  With
@@ -542,29 +561,31 @@ def bagnold_velocity(
 
 
 def bagnold_surface_velocity(
-    h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float, g: float,
+    h: npt.ArrayLike, *, theta: float, d: float, rho_s: float, phi: float, g: float,
     I_theta: float, rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """``u(h)`` of :func:`bagnold_velocity` (vectorised over h)."""
-    return bagnold_velocity(h, h, theta, d, rho_s, phi, g, I_theta, rho_ambient)
+    return bagnold_velocity(h, h=h, theta=theta, d=d, rho_s=rho_s, phi=phi, g=g,
+                            I_theta=I_theta, rho_ambient=rho_ambient)
 
 
 def bagnold_mean_velocity(
-    h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float, g: float,
+    h: npt.ArrayLike, *, theta: float, d: float, rho_s: float, phi: float, g: float,
     I_theta: float, rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """Depth-averaged velocity ``(1/h) int_0^h u dz = (3/5) u(h)``
     (since ``(1/h) int_0^h (h - z)^{3/2} dz = (2/5) h^{3/2}``)."""
-    return _out(0.6 * np.asarray(
-        bagnold_surface_velocity(h, theta, d, rho_s, phi, g, I_theta, rho_ambient)))
+    return _out(0.6 * np.asarray(bagnold_surface_velocity(
+        h, theta=theta, d=d, rho_s=rho_s, phi=phi, g=g, I_theta=I_theta,
+        rho_ambient=rho_ambient)))
 
 
 # --------------------------------------------------------------------------------------
-# Flow rule (Pouliquen, Phys. Fluids 1999), design.md §1.3
+# Flow rule (Pouliquen, Phys. Fluids 1999)
 # --------------------------------------------------------------------------------------
 
 
-def cap_creep_surface_velocity(theta: float, h: float, rho_s: float, phi: float, g: float,
+def cap_creep_surface_velocity(*, theta: float, h: float, rho_s: float, phi: float, g: float,
                                eta_max: float, rho_ambient: float = 0.0) -> float:
     """Surface velocity of a layer below atan(mus) held only by the viscosity cap: a
     Newtonian film of viscosity ``eta_max``, ``u(h) = (phi rho_s - rho_ambient) g sin(theta)
@@ -576,7 +597,7 @@ def cap_creep_surface_velocity(theta: float, h: float, rho_s: float, phi: float,
 
 def hstop(theta: npt.ArrayLike, theta1: float, theta2: float, L: float) -> FloatOrArray:
     """Deposit thickness ``hstop = L (tan theta2 - tan theta) / (tan theta - tan theta1)``
-    for ``theta1 < theta < theta2`` (Pouliquen 1999, as written in design.md §1.3)."""
+    for ``theta1 < theta < theta2`` (Pouliquen 1999)."""
     t = np.tan(_array(theta, "theta"))
     if ((t <= math.tan(theta1)) | (t >= math.tan(theta2))).any():
         raise ValueError("hstop is defined for theta1 < theta < theta2 only")
@@ -584,12 +605,12 @@ def hstop(theta: npt.ArrayLike, theta1: float, theta2: float, L: float) -> Float
 
 
 def froude_number(
-    u_mean: npt.ArrayLike, h: npt.ArrayLike, g: float, theta: float = 0.0,
+    u_mean: npt.ArrayLike, *, h: npt.ArrayLike, g: float, theta: float = 0.0,
     slope_normal: bool = False,
 ) -> FloatOrArray:
     """Froude number of a layer.
 
-    Default (``slope_normal=False``): ``Fr = u_mean / sqrt(g h)``, the form of design.md §1.3
+    Default (``slope_normal=False``): ``Fr = u_mean / sqrt(g h)``, the form of Pouliquen (1999)
     and the one with which the equivalence :func:`equivalent_I0` carries ``cos(theta)``
     (Jop, Forterre & Pouliquen JFM 2005).  ``slope_normal=True`` gives
     ``u_mean / sqrt(g h cos(theta))`` (as in Forterre & Pouliquen JFM 2003).  Always pair
@@ -600,7 +621,7 @@ def froude_number(
 
 
 def pouliquen_froude(
-    h: npt.ArrayLike, theta: npt.ArrayLike, theta1: float, theta2: float, L: float,
+    h: npt.ArrayLike, *, theta: npt.ArrayLike, theta1: float, theta2: float, L: float,
     beta: float = 0.136,
 ) -> FloatOrArray:
     """Flow rule ``Fr = beta h / hstop(theta)`` (Pouliquen 1999; beta = 0.136 for glass beads)."""
@@ -608,7 +629,7 @@ def pouliquen_froude(
 
 
 def bagnold_froude(
-    h: npt.ArrayLike, theta: float, d: float, rho_s: float, phi: float, g: float,
+    h: npt.ArrayLike, *, theta: float, d: float, rho_s: float, phi: float, g: float,
     I_theta: float, rho_ambient: float = 0.0, slope_normal: bool = False,
 ) -> FloatOrArray:
     """Froude number of the Bagnold solution (:func:`froude_number` of the mean velocity).
@@ -616,14 +637,15 @@ def bagnold_froude(
     ``Fr = (2/5) (I_theta / d) h sqrt((phi rho_s - rho_ambient)/rho_s cos(theta))`` for the
     default convention (``sqrt(cos theta)`` dropped when ``slope_normal``).
     """
-    u = bagnold_mean_velocity(h, theta, d, rho_s, phi, g, I_theta, rho_ambient)
-    return froude_number(u, h, g, theta, slope_normal)
+    u = bagnold_mean_velocity(h, theta=theta, d=d, rho_s=rho_s, phi=phi, g=g, I_theta=I_theta,
+                              rho_ambient=rho_ambient)
+    return froude_number(u, h=h, g=g, theta=theta, slope_normal=slope_normal)
 
 
 def equivalent_I0(
-    beta: float, d: float, L: float, phi: float, theta: float, slope_normal: bool = False
+    *, beta: float, d: float, L: float, phi: float, theta: float, slope_normal: bool = False
 ) -> float:
-    """I0 with which the Bagnold solution reproduces the flow rule (Jop et al. JFM 2005, §1.3).
+    """I0 with which the Bagnold solution reproduces the flow rule (Jop et al. JFM 2005).
 
     With ``mus = tan theta1`` and ``mu2 = tan theta2``, ``I_theta = I0 L / hstop`` and the
     Bagnold ``u_mean / sqrt(g h) = (2/5)(I_theta/d) h sqrt(phi cos theta)``; equating it with
@@ -636,7 +658,7 @@ def equivalent_I0(
 
 
 # --------------------------------------------------------------------------------------
-# Confined heap flow with sidewall friction (SSH), design.md §1.4
+# Confined heap flow with sidewall friction (SSH; Taberlet et al. PRL 2003, Jop et al. JFM 2005)
 # --------------------------------------------------------------------------------------
 
 
@@ -657,7 +679,7 @@ def ssh_friction(y: npt.ArrayLike, W: float, theta: float, muw: float) -> FloatO
 
 
 def ssh_inertial_number(
-    y: npt.ArrayLike, W: float, theta: float, muw: float, law: FrictionLaw
+    y: npt.ArrayLike, *, W: float, theta: float, muw: float, law: FrictionLaw
 ) -> FloatOrArray:
     """``I(y)`` solving ``mu(I) = tan(theta) - muw y / W``; zero at and below ``hc``."""
     yy = _nonnegative(y, "y")
@@ -668,24 +690,25 @@ def ssh_inertial_number(
 
 
 def ssh_shear_rate(
-    y: npt.ArrayLike, W: float, theta: float, muw: float, law: FrictionLaw, d: float,
+    y: npt.ArrayLike, *, W: float, theta: float, muw: float, law: FrictionLaw, d: float,
     rho_s: float, phi: float, g: float, rho_ambient: float = 0.0,
 ) -> FloatOrArray:
     """``|du/dy| = I(y) sqrt(p / rho_s) / d``, ``p = (phi rho_s - rho_ambient) g cos(theta) y``."""
     yy = _nonnegative(y, "y")
     p = buoyant_density(rho_s, phi, rho_ambient) * g * math.cos(theta) * yy
-    return shear_rate_from_inertial_number(ssh_inertial_number(yy, W, theta, muw, law), p, d, rho_s)
+    I = ssh_inertial_number(yy, W=W, theta=theta, muw=muw, law=law)
+    return shear_rate_from_inertial_number(I, p, d, rho_s)
 
 
 def ssh_velocity_profile(
-    y: npt.ArrayLike, W: float, theta: float, muw: float, law: FrictionLaw, d: float,
+    y: npt.ArrayLike, *, W: float, theta: float, muw: float, law: FrictionLaw, d: float,
     rho_s: float, phi: float, g: float, rho_ambient: float = 0.0, n_panels: int = 64,
     order: int = 8,
 ) -> FloatOrArray:
     """Semi-analytic velocity of the confined heap flow, ``u(y) = int_y^hc gammadot(y') dy'``.
 
     ``y`` is the depth below the free surface, ``gammadot`` from :func:`ssh_shear_rate`
-    (design.md §1.4); ``u = 0`` at and below ``hc`` (static zone of the local model).
+    (Jop et al. JFM 2005); ``u = 0`` at and below ``hc`` (static zone of the local model).
 
     Quadrature: ``gammadot ~ sqrt(y)`` near the surface, so the integral is taken in
     ``s = sqrt(y')`` (``dy' = 2 s ds``), where the integrand is smooth, with composite
@@ -711,7 +734,8 @@ def ssh_velocity_profile(
     a = knots[seg_of_panel] + local * width
     x, w = np.polynomial.legendre.leggauss(order)
     s = a[:, None] + 0.5 * width[:, None] * (x[None, :] + 1.0)
-    f = np.asarray(ssh_shear_rate(s**2, W, theta, muw, law, d, rho_s, phi, g, rho_ambient)) * 2 * s
+    f = np.asarray(ssh_shear_rate(s**2, W=W, theta=theta, muw=muw, law=law, d=d, rho_s=rho_s,
+                              phi=phi, g=g, rho_ambient=rho_ambient)) * 2 * s
     panel = 0.5 * width * (f @ w)
     segment = np.bincount(seg_of_panel, weights=panel, minlength=seg_len.size)
     # u at knot k = sum of segments above it (from knot k to hc)
@@ -734,7 +758,7 @@ def coulomb_plug_critical_friction(W: float, H: float, theta: float) -> float:
     return W * math.tan(theta) / H
 
 
-def coulomb_plug_acceleration(theta: float, H: float, W: float, muw: float, rho_s: float,
+def coulomb_plug_acceleration(*, theta: float, H: float, W: float, muw: float, rho_s: float,
                               phi: float, g: float, rho_ambient: float = 0.0) -> float:
     """Acceleration of the mean velocity of a plug sliding between Coulomb walls.
 

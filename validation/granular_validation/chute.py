@@ -43,10 +43,11 @@ the base):
 
 Writes ``<case>/validation/chute.png`` (Fig. 23 style: (a) surface velocities along
 the chute, (b) μ along the chute, (c) surface velocity across the width, (d) depth),
-``along.csv``, ``across.csv``, ``summary.csv`` and ``report.md``. With
-``--mu-tolerance`` / ``--flux-tolerance`` it exits 1 when the largest
-|μ_stress − μ_momentum| in the interior (away from the inlet and outlet, see
-:data:`INTERIOR`) / |outflow/inflow − 1| exceed them.
+``along.csv``, ``across.csv``, ``summary.csv``, ``checks.csv`` and ``report.md``. It
+exits 1 when the largest |μ_stress − μ_momentum| in the interior (away from the inlet
+and outlet, see :data:`INTERIOR`) or |outflow/inflow − 1| exceeds its tolerance
+(:data:`MU_TOLERANCE`, :data:`FLUX_TOLERANCE`, or ``--mu-tolerance`` /
+``--flux-tolerance``).
 """
 
 from __future__ import annotations
@@ -55,13 +56,14 @@ import argparse
 import math
 import subprocess
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from . import foamio
+from . import foamio, report
 from .caseinfo import read_case_settings
 
 #: Fraction of the chute, from its upstream and downstream ends, left out of the
@@ -72,6 +74,11 @@ INTERIOR = (0.2, 0.1)
 #: Fraction of the run, at its end, over which the patch fluxes are averaged when
 #: the case has no averageStart
 FLUX_WINDOW = 0.25
+
+#: Largest |μ_stress − μ_momentum| in the interior and |outflow/inflow − 1| that the
+#: tutorial's Allrun accepts: every run of the study over θ and q stays inside both
+MU_TOLERANCE = 0.03
+FLUX_TOLERANCE = 0.02
 
 #: Stations along the chute (x/L) of the across-width surface-velocity profiles
 WIDTH_STATIONS = (0.25, 0.5, 0.75, 0.95)
@@ -323,9 +330,10 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[ChuteResult, di
     return result, {"along": along, "across": across, "fluxes": history}
 
 
-def write_outputs(case: Path, result: ChuteResult, tables: dict[str, pd.DataFrame]) -> Path:
+def write_outputs(case: Path, result: ChuteResult, tables: dict[str, pd.DataFrame],
+                  checks: Sequence[report.Check] = ()) -> Path:
     """The Fig. 23-style plot, the csv tables and the report in <case>/validation."""
-    from . import plots, report
+    from . import plots
 
     prm = ChuteParameters.from_settings(read_case_settings(case))
     out = case / "validation"
@@ -366,7 +374,8 @@ def write_outputs(case: Path, result: ChuteResult, tables: dict[str, pd.DataFram
     summary.to_csv(out / "summary.csv", index=False)
     report.write_markdown_report(
         out / "report.md", "Holyoake & McElwaine chute: surface velocity and effective friction",
-        tables=[("Flux balance and the two effective friction coefficients", summary)],
+        tables=[("Flux balance and the two effective friction coefficients", summary),
+                ("Acceptance", report.checks_table(checks))],
         figures=[("(a) surface velocities, (b) effective friction, (c) across the width, "
                   "(d) depth", png.name)],
         notes=[f"Fluxes averaged over {result.window[0]:g}–{result.window[1]:g} s; fields "
@@ -387,10 +396,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("case", type=Path)
     parser.add_argument("--time", default=None)
-    parser.add_argument("--mu-tolerance", type=float, default=None,
-                        help="largest |mu_stress - mu_momentum| in the interior")
-    parser.add_argument("--flux-tolerance", type=float, default=None,
-                        help="largest |outflow/inflow - 1|")
+    parser.add_argument("--mu-tolerance", type=float, default=MU_TOLERANCE,
+                        help="largest |mu_stress - mu_momentum| in the interior "
+                             f"(default {MU_TOLERANCE:g})")
+    parser.add_argument("--flux-tolerance", type=float, default=FLUX_TOLERANCE,
+                        help=f"largest |outflow/inflow - 1| (default {FLUX_TOLERANCE:g})")
     parser.add_argument("--no-plot", action="store_true")
     args = parser.parse_args(argv)
     try:
@@ -398,24 +408,18 @@ def main(argv: list[str] | None = None) -> int:
     except foamio.FoamOutputError as err:
         print(f"Error: {err}", file=sys.stderr)
         return 1
+    checks = [report.Check("max |mu_stress - mu_momentum| in the interior",
+                           result.mu_max_difference, args.mu_tolerance),
+              report.Check("|outflow/inflow - 1|", result.flux_imbalance, args.flux_tolerance)]
     if not args.no_plot:
-        print(f"plot: {write_outputs(args.case, result, tables)}")
+        print(f"plot: {write_outputs(args.case, result, tables, checks)}")
     print(f"t {result.time:g} s ({'averaged from ' + format(result.window[0], 'g') + ' s' if result.averaged else 'not averaged'}): inflow {result.mass_in:.4g} kg/s, outflow "
           f"{result.mass_out:.4g} kg/s ({result.flux_imbalance:+.2%}), volume balance "
           f"{result.volume_balance:.1e}; |mu_stress - "
           f"mu_momentum| max {result.mu_max_difference:.4f}, mean "
           f"{result.mu_mean_difference:.4f} (interior); at the outlet u_s "
           f"{result.u_surface_outlet:.3f} m/s, depth {result.depth_outlet * 1e3:.2f} mm")
-    failed = False
-    if args.mu_tolerance is not None and result.mu_max_difference > args.mu_tolerance:
-        print(f"FAIL: |mu_stress - mu_momentum| {result.mu_max_difference:.4f} > "
-              f"{args.mu_tolerance}", file=sys.stderr)
-        failed = True
-    if args.flux_tolerance is not None and abs(result.flux_imbalance) > args.flux_tolerance:
-        print(f"FAIL: |outflow/inflow - 1| {abs(result.flux_imbalance):.4f} > "
-              f"{args.flux_tolerance}", file=sys.stderr)
-        failed = True
-    return 1 if failed else 0
+    return report.conclude(checks, args.case / "validation")
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ time-averaged), and classifies each flow over x/L = 0.6 to 0.9 by its mean effec
 
 The walls' share μ_walls ≈ μw h/W and the base's μ_base are reported for each run:
 with μ2 = 0.68 < tanθ from 34.2° on, the base alone cannot hold a flow, and a steady
-flow needs the walls' μw h/W to make up tanθ − μ_base (design.md §1.5).
+flow needs the walls' μw h/W to make up tanθ − μ_base (Holyoake & McElwaine 2012).
 """
 
 from __future__ import annotations
@@ -52,9 +52,10 @@ AVERAGE_START = 3.0
 
 
 def variant(theta_deg: float, q: float) -> Variant:
+    h_in = float(read_case_settings(TUTORIAL)["hIn"])
     return Variant(f"theta{theta_deg:g}_q{q:g}",
                    {"theta": f"{theta_deg:g}", "q": f"{q:g}", "nx": "60", "ny": "8",
-                    "nzIn": "8", "nzAir": "8", "hAir": "#eval{ $hIn }",
+                    "nzIn": "8", "nzAir": "8", "hAir": repr(h_in),
                     "endTime": f"{END_TIME:g}", "averageStart": f"{AVERAGE_START:g}",
                     "writeInterval": "1"})
 

@@ -3,7 +3,7 @@
 Runs the tutorial (1D, nz = 32) over slope angles and depths with PyFoam on both
 cores, measures the steady depth-averaged velocity and plots the Froude number
 ū/sqrt(g h) against h/hstop(θ), with the Bagnold prediction of the local μ(I)
-rheology and Pouliquen's flow rule β h/hstop (design.md §1.3). The glass-bead
+rheology and Pouliquen's flow rule β h/hstop (Pouliquen, Phys. Fluids 1999). The glass-bead
 constants give μs = tan θ1, μ2 = tan θ2, and I0 = 0.279 matches β = 0.136,
 L = 1.65 d at 25°: the local rheology reproduces the flow rule above hstop but
 flows at any depth, so it has no hstop.
@@ -41,7 +41,8 @@ def variant(theta_deg: float, h_over_d: float, d: float, law: analytic.JopLaw) -
     I = analytic.inertial_number_on_slope(math.radians(theta_deg), law)
     end = min(MAX_END_TIME, max(3.0, 3.0 * 4.0 * (h_over_d / 20) ** 1.5 * I / 0.133))
     return Variant(f"theta{theta_deg:g}_h{h_over_d:g}d",
-                   {"theta": f"{theta_deg:g}", "h": f"{h_over_d * d:.8g}", "nz": "32",
+                   {"theta": f"{theta_deg:g}", "h": f"{h_over_d * d:.8g}", "L": f"{h_over_d * d:.8g}",
+                    "nz": "32",
                     "nzAir": "8", "endTime": f"{end:.4g}", "writeInterval": f"{end:.4g}",
                     "maxDeltaT": "0.01"})
 
@@ -51,19 +52,26 @@ def write_outputs(out: Path, table: pd.DataFrame, wall_time: float | None = None
     from . import plots, report
 
     steady_rows = table["steady (1e-3 over last 20%)"].astype(bool)
+    x = table.loc[steady_rows, "h/hstop"].to_numpy(dtype=float)
+    fr = table.loc[steady_rows, "Fr simulated"].to_numpy(dtype=float)
+    # Pouliquen's form Fr = β h/hstop, least squares through the origin, steady runs only
+    beta_fit = float(x @ fr / (x @ x)) if x.size else None
     png = plots.plot_flow_rule(
-        table.loc[steady_rows, "h/hstop"], table.loc[steady_rows, "Fr simulated"],
-        out / "flow_rule.png", beta=BETA,
+        x, fr, out / "flow_rule.png", beta=BETA,
         bagnold=(table["h/hstop"].to_numpy(), table["Fr Bagnold"].to_numpy()),
         unsteady=(table.loc[~steady_rows, "h/hstop"].to_numpy(),
                   table.loc[~steady_rows, "Fr simulated"].to_numpy()),
-        title="Inclined plane: flow rule (glass beads, nz = 32)")
+        fitted_beta=beta_fit, title="Inclined plane: flow rule (glass beads, nz = 32)")
     notes = ["The local μ(I) rheology gives the Bagnold Froude number, which equals "
              "Pouliquen's β h/hstop exactly only at 25° (where I0 = 5βd/(2L sqrt(φ cosθ)) "
              "= 0.279): away from it the two differ, and a layer of any depth flows once "
              "tanθ > μs (points with h < hstop). Predicting hstop needs a nonlocal rheology.",
              f"Runs longer than {MAX_END_TIME:g} s of simulated time were stopped there: "
-             "thick fast layers (settling time ∝ h^{3/2} I_θ) are reported as not steady."]
+             "thick fast layers (settling time ∝ h^{3/2} I_θ) are reported as not steady.",
+             (f"Least squares Fr = β h/hstop over the {x.size} steady runs: β = {beta_fit:.4f} "
+              f"(Pouliquen: {BETA:g}); the {int((~steady_rows).sum())} runs not steady are "
+              "drawn hollow and not fitted." if beta_fit is not None
+              else "No run is steady: nothing fitted.")]
     if wall_time is not None:
         notes.append(f"Wall time of the study: {wall_time:.0f} s on 2 cores.")
     report.write_markdown_report(
@@ -102,11 +110,11 @@ def main(argv: list[str]) -> int:
         rows.append({
             "theta [deg]": float(s["theta"]), "h/d": h / d, "h/hstop": h / hs,
             "Fr simulated": u_mean / math.sqrt(g * h),
-            "Fr Bagnold": float(analytic.bagnold_froude(h, theta, d, float(s["rhoS"]),
-                                                        float(s["phi"]), g, I_theta,
-                                                        float(s["rhoAir"]))),
-            "Fr Pouliquen": float(analytic.pouliquen_froude(h, theta, THETA1, THETA2,
-                                                            L_OVER_D * d, BETA)),
+            "Fr Bagnold": float(analytic.bagnold_froude(
+                h, theta=theta, d=d, rho_s=float(s["rhoS"]), phi=float(s["phi"]), g=g,
+                I_theta=I_theta, rho_ambient=float(s["rhoAir"]))),
+            "Fr Pouliquen": float(analytic.pouliquen_froude(
+                h, theta=theta, theta1=THETA1, theta2=THETA2, L=L_OVER_D * d, beta=BETA)),
             "steady (1e-3 over last 20%)": steady.is_steady(t, umax, 0.2 * t[-1], 1e-3),
             "endTime [s]": t[-1],
         })

@@ -20,6 +20,11 @@
 * :func:`read_dat`, :func:`read_time_series`: function-object ``.dat`` time series, with
   vectors ``(a b c)`` split into ``name_0, name_1, name_2`` columns, and restarts
   (``postProcessing/<name>/<startTime>/<file>``) concatenated.
+* :func:`read_internal_field`, :func:`read_patch_field`: a field file's cell or patch
+  values, ascii or binary, read with foamlib, checked (uniform, missing, non-finite).
+
+The sets and ``.dat`` readers are the project's own because no maintained reader joins
+a set's files and a time series' restarts; field files are foamlib's.
 
 Every problem raises :class:`FoamOutputError` naming the path: missing folders or files,
 empty or truncated files, non-numeric values, and NaN/inf values (never compared silently).
@@ -30,11 +35,16 @@ from __future__ import annotations
 import math
 import os
 import re
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
+
+if TYPE_CHECKING:
+    from foamlib import FoamFieldFile
 
 __all__ = [
     "FoamOutputError", "time_dirs", "latest_time", "read_sets", "read_all_sets",
@@ -481,81 +491,91 @@ def read_time_series(case: PathLike, function_object: str, file_name: str) -> pd
 
 
 
-def _field_text(path: PathLike) -> tuple[Path, str]:
+def _field_file(path: PathLike) -> tuple[Path, "FoamFieldFile"]:
+    from foamlib import FoamFieldFile
+
     path = Path(path)
     if not path.is_file():
         raise FoamOutputError(f"{path}: no such field file")
-    return path, path.read_text()
+    return path, FoamFieldFile(path)
+
+
+def _read(path: Path, what: str, getter: "Callable[[], object]") -> object:
+    """``getter()`` with foamlib's parse errors (a partial or malformed file) named."""
+    try:
+        return getter()
+    except (KeyError, FoamOutputError):
+        raise
+    except Exception as err:  # foamlib raises its own parse errors
+        raise FoamOutputError(f"{path}: unreadable {what} (partial or malformed file?): "
+                              f"{err}") from err
 
 
 def read_internal_field(path: PathLike) -> np.ndarray:
-    """The internalField of an ascii OpenFOAM volume field file.
+    """The internalField of an OpenFOAM volume field file, ascii or binary (foamlib).
 
     A scalar field gives shape (n,), a vector field (n, 3); a uniform field raises
     (there is no cell count to expand it to). Non-finite values raise.
     """
-    path, text = _field_text(path)
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
-    if not m:
-        raise FoamOutputError(f"{path}: no nonuniform ascii internalField")
-    n = int(m.group(2))
-    values = _parse_values(path, m.group(1), n, text[m.end():])
-    if len(values) != n:
-        raise FoamOutputError(f"{path}: {len(values)} values for {n} cells (partial file?)")
+    path, field = _field_file(path)
+    values = _read(path, "internalField", lambda: field.internal_field)
+    if not isinstance(values, np.ndarray) or values.ndim == 0 or (
+            values.ndim == 1 and _is_vector_class(path, field)):
+        raise FoamOutputError(f"{path}: the internalField is uniform: no cell values")
+    values = np.asarray(values, dtype=float)
     if not np.all(np.isfinite(values)):
         raise FoamOutputError(f"{path}: non-finite values")
     return values
 
 
-def _parse_values(path: Path, kind: str, n: int, body: str) -> np.ndarray:
-    if kind == "scalar":
-        end = body.find(")")
-        try:
-            values = np.array((body[:end] if end >= 0 else body).split()[:n], dtype=float)
-        except ValueError as err:
-            raise FoamOutputError(f"{path}: unreadable value ({err})") from err
-    else:
-        values = np.array([v.split() for v in re.findall(r"\(([^()]*)\)", body)[:n]], dtype=float)
-    return values
+def _is_vector_class(path: Path, field: "FoamFieldFile") -> bool:
+    """Whether the field holds vectors (or tensors): from its header's class, or, in a
+    file without one, from the way its internalField is written."""
+    header = _read(path, "header", lambda: field.get("FoamFile", {}))
+    cls = str(header.get("class", "")) if isinstance(header, Mapping) else ""
+    if cls:
+        return not cls.endswith("ScalarField")
+    internal = _read(path, "internalField", lambda: field.internal_field)
+    if isinstance(internal, np.ndarray) and internal.ndim == 2:
+        return True
+    return re.search(r"internalField\s+uniform\s*\(", path.read_text(errors="replace")) is not None
+
+
+def _patch_value_is_list(path: Path, patch: str) -> bool:
+    """Whether the patch's value is written ``nonuniform`` (ascii or binary file)."""
+    text = path.read_bytes().decode("latin-1")
+    start = re.search(rf"\n\s*{re.escape(patch)}\s*\n\s*\{{", text)
+    if start is None:
+        return False
+    value = re.compile(r"\bvalue\s+(non)?uniform\b").search(text, start.end())
+    return value is not None and value.group(1) is not None
 
 
 def read_patch_field(path: PathLike, patch: str, size: int | None = None) -> np.ndarray:
-    """The ``value`` of one patch of an ascii OpenFOAM volume field file.
+    """The ``value`` of one patch of an OpenFOAM volume field file, ascii or binary (foamlib).
 
     A nonuniform list gives its values; a uniform value is repeated ``size`` times
     (required then). A patch without a value (noSlip, zeroGradient...) raises, as do
     a missing patch and non-finite values.
     """
-    path, text = _field_text(path)
-    m = re.search(rf"\n\s*{re.escape(patch)}\s*\n\s*\{{", text)
-    if not m:
+    path, field = _field_file(path)
+    boundary = _read(path, "boundaryField", lambda: field.boundary_field)
+    if patch not in boundary:  # type: ignore[operator]
         raise FoamOutputError(f"{path}: no patch '{patch}' in boundaryField")
-    depth, end = 1, m.end()
-    while depth and end < len(text):
-        depth += {"{": 1, "}": -1}.get(text[end], 0)
-        end += 1
-    block = text[m.end():end]
-    nonuniform = re.search(r"\bvalue\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", block)
-    if nonuniform:
-        n = int(nonuniform.group(2))
-        values = _parse_values(path, nonuniform.group(1), n, block[nonuniform.end():])
-        if len(values) != n:
-            raise FoamOutputError(f"{path}: patch '{patch}': {len(values)} values for {n} faces")
-    else:
-        uniform = re.search(r"\bvalue\s+uniform\s+(\([^()]*\)|[^;\s]+)\s*;", block)
-        if not uniform:
-            raise FoamOutputError(f"{path}: patch '{patch}' has no value entry")
+    entries = boundary[patch]  # type: ignore[index]
+    if "value" not in entries:
+        raise FoamOutputError(f"{path}: patch '{patch}' has no value entry")
+    value = _read(path, f"value of patch '{patch}'", lambda: entries["value"])
+    array = np.asarray(value, dtype=float)
+    # A list of n scalars and one uniform vector both read as 1D arrays: the file says
+    nonuniform = array.ndim == 2 or (array.ndim == 1 and _patch_value_is_list(path, patch))
+    if not nonuniform:
         if size is None:
             raise FoamOutputError(f"{path}: patch '{patch}' is uniform: give its size")
-        token = uniform.group(1).strip("()").split()
-        try:
-            values = np.tile(np.array(token, dtype=float), (size, 1)).squeeze()
-        except ValueError as err:
-            raise FoamOutputError(f"{path}: patch '{patch}': unreadable value ({err})") from err
-        values = values.reshape(size, -1).squeeze(axis=1) if len(token) == 1 else values.reshape(size, -1)
-    if not np.all(np.isfinite(values)):
+        array = np.tile(array, (size, 1)) if array.ndim == 1 else np.full(size, float(array))
+    if not np.all(np.isfinite(array)):
         raise FoamOutputError(f"{path}: patch '{patch}': non-finite values")
-    return values
+    return array
 
 
 def alpha_extremes(log: str) -> tuple[float, float]:

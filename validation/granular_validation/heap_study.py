@@ -5,7 +5,7 @@ on both cores (each run: total depth H = 1.6 hc, nz = 64, so about 40 cells
 across the flowing layer), measures the flowing depth of each steady profile
 (:func:`granular_validation.ssh.flowing_depth`) and the L2 error of u against the
 semi-analytic solution, and draws hc/W against (tanθ − μs)/μw, the law of Taberlet
-et al. (PRL 2003) and Jop et al. (JFM 2005), design.md §1.4.
+et al. (PRL 2003) and Jop et al. (JFM 2005).
 """
 
 from __future__ import annotations
@@ -33,13 +33,14 @@ END_TIME = 150.0
 
 
 def variant(theta_deg: float, W: float, settings: dict[str, float | str]) -> Variant:
-    """Settings of one run: H = 1.6 hc, nz = 64 (so ≈ 40 cells in the flowing layer)."""
+    """Settings of one run: H = 1.6 hc, nz = 64 (so ≈ 40 cells in the flowing layer), the
+    periodic length L = H as in the tutorial."""
     hc = analytic.ssh_flowing_depth(W, math.radians(theta_deg),
                                     friction_law(settings).mu_static, float(settings["muW"]))
     d = float(settings["d"])
     return Variant(f"theta{theta_deg:g}_W{W / d:g}d",
                    {"theta": f"{theta_deg:g}", "W": f"{W:.8g}", "H": f"{1.6 * hc:.8g}",
-                    "nz": "64", "nzAir": "8", "endTime": f"{END_TIME:g}",
+                    "L": f"{1.6 * hc:.8g}", "nz": "64", "nzAir": "8", "endTime": f"{END_TIME:g}",
                     "writeInterval": f"{END_TIME:g}"})
 
 
@@ -48,12 +49,18 @@ def write_outputs(out: Path, table: pd.DataFrame, wall_time: float | None = None
     from . import plots, report
 
     ok = table["steady (1e-4)"].astype(bool)
+    formula = table["(tan θ - μs)/μw"].to_numpy(dtype=float)
+    simulated = table["hc/W simulated"].to_numpy(dtype=float)
+    # hc/W = k (tanθ − μs)/μw, least squares through the origin, steady runs only
+    x, y = formula[ok.to_numpy()], simulated[ok.to_numpy()]
+    slope = float(x @ y / (x @ x)) if x.size else None
     png = plots.plot_flowing_depth_law(
-        table.loc[ok, "(tan θ - μs)/μw"], table.loc[ok, "hc/W simulated"],
-        [f"W = {w:g} d" for w in table.loc[ok, "W/d"]], out / "flowing_depth.png",
-        title="Confined heap flow (quasi-2D): flowing depth")
+        formula, simulated, [f"W = {w:g} d" for w in table["W/d"]], out / "flowing_depth.png",
+        title="Confined heap flow (quasi-2D): flowing depth", steady=ok.to_numpy(),
+        fitted_slope=slope)
     failed = table.loc[~ok]
-    notes = [f"{int(ok.sum())} of {len(table)} runs steady (drawn); not steady: "
+    notes = [f"{int(ok.sum())} of {len(table)} runs steady (drawn filled, fitted); "
+             "not steady (drawn hollow, not fitted): "
              + (", ".join(f"θ = {r['theta [deg]']:g}°, W = {r['W/d']:g} d"
                           for _, r in failed.iterrows()) or "none")
              + ". A run that is not steady blew up after reaching the steady state (the "
@@ -61,7 +68,9 @@ def write_outputs(out: Path, table: pd.DataFrame, wall_time: float | None = None
              "hc simulated: sqrt(u) extrapolated to zero at the toe of the steady profile "
              "(ssh.flowing_depth); on the semi-analytic profile itself this estimator is "
              "within 0.3 %.",
-             "μw = μs (chosen, not from a measurement), glass beads of Jop et al. (2006)."]
+             "μw = μs (chosen, not from a measurement), glass beads of Jop et al. (2006).",
+             (f"Least squares hc/W = k (tanθ − μs)/μw over the steady runs: k = {slope:.4f}."
+              if slope is not None else "No run is steady: nothing fitted.")]
     if wall_time is not None:
         notes.append(f"Wall time of the study: {wall_time:.0f} s on 2 cores.")
     report.write_markdown_report(

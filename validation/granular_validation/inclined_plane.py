@@ -4,11 +4,13 @@ Usage: ``python -m granular_validation.inclined_plane <case> [--time T] [--toler
 
 Reads the case's ``system/caseSettings``, the ``profile`` sets of the latest
 (or given) time and the granular diagnostics, compares u(z), p(z) and I(z)
-in the granular layer with the steady Bagnold solution (design.md §1.2, with
+in the granular layer with the steady Bagnold solution (GDR MiDi 2004, with
 the ambient air's buoyancy: the solver's grain pressure excludes the air's
 hydrostatic pressure), writes ``<case>/validation/profiles.png``, a
-``report.md`` and ``errors.csv``, and prints the errors. With
-``--tolerance`` it exits 1 when the relative L2 error of u exceeds it.
+``report.md``, ``errors.csv`` and ``checks.csv``, and prints the errors. It exits 1
+when the relative L2 error of u exceeds the tolerance (:data:`U_L2_TOLERANCE`, or
+``--tolerance``): a run that has not settled, or a case whose settings changed
+since it ran, fails.
 """
 
 from __future__ import annotations
@@ -16,14 +18,19 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from . import analytic, compare, foamio
+from . import analytic, compare, foamio, report
 from .caseinfo import friction_law, read_case_settings
+
+#: Largest relative L2 error of u(z) against Bagnold that the tutorial's Allrun accepts:
+#: second-order convergence puts nz = 8 near 3e-3, the default nz = 32 near 2e-4
+U_L2_TOLERANCE = 1e-2
 
 
 @dataclass(frozen=True)
@@ -58,9 +65,9 @@ def cap_creep(settings: dict[str, float | str]) -> float:
     case's caseSettings (theta, h, rhoS, phi, g0, etaMax, rhoAir):
     analytic.cap_creep_surface_velocity."""
     return analytic.cap_creep_surface_velocity(
-        math.radians(float(settings["theta"])), float(settings["h"]), float(settings["rhoS"]),
-        float(settings["phi"]), float(settings["g0"]), float(settings["etaMax"]),
-        float(settings.get("rhoAir", 0.0)))
+        theta=math.radians(float(settings["theta"])), h=float(settings["h"]),
+        rho_s=float(settings["rhoS"]), phi=float(settings["phi"]), g=float(settings["g0"]),
+        eta_max=float(settings["etaMax"]), rho_ambient=float(settings.get("rhoAir", 0.0)))
 
 
 def evaluate(case: str | Path, time: str | None = None) -> tuple[InclinedPlaneResult, pd.DataFrame]:
@@ -80,10 +87,10 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[InclinedPlaneRe
     p = profile["pGrain"].to_numpy()[layer]
     I = profile["I"].to_numpy()[layer]
 
-    u_ex = analytic.bagnold_velocity(z, prm["h"], prm["theta"], prm["d"], prm["rho_s"],
-                                     prm["phi"], prm["g"], I_theta, prm["rho_ambient"])
-    p_ex = analytic.bagnold_pressure(z, prm["h"], prm["theta"], prm["rho_s"], prm["phi"],
-                                     prm["g"], prm["rho_ambient"])
+    u_ex = analytic.bagnold_velocity(z, I_theta=I_theta, **prm)
+    p_ex = analytic.bagnold_pressure(
+        z, h=prm["h"], theta=prm["theta"], rho_s=prm["rho_s"], phi=prm["phi"], g=prm["g"],
+        rho_ambient=prm["rho_ambient"])
     I_ex = np.full_like(z, I_theta)
 
     result = InclinedPlaneResult(
@@ -92,17 +99,18 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[InclinedPlaneRe
         p_l2=compare.relative_l2(p, p_ex), I_l2=compare.relative_l2(I, I_ex),
         u_surface=float(u[-1]),
         u_surface_exact=float(analytic.bagnold_surface_velocity(
-            prm["h"], prm["theta"], prm["d"], prm["rho_s"], prm["phi"], prm["g"],
-            I_theta, prm["rho_ambient"])),
+            prm["h"], theta=prm["theta"], d=prm["d"], rho_s=prm["rho_s"], phi=prm["phi"],
+            g=prm["g"], I_theta=I_theta, rho_ambient=prm["rho_ambient"])),
     )
     table = pd.DataFrame({"z": z, "u": u, "u_exact": u_ex, "p": p, "p_exact": p_ex,
                           "I": I, "I_exact": I_ex})
     return result, table
 
 
-def write_outputs(case: Path, result: InclinedPlaneResult, table: pd.DataFrame) -> Path:
+def write_outputs(case: Path, result: InclinedPlaneResult, table: pd.DataFrame,
+                  checks: Sequence[report.Check] = ()) -> Path:
     """Plot, csv and markdown report in ``<case>/validation``."""
-    from . import plots, report  # matplotlib only when plotting
+    from . import plots  # matplotlib only when plotting
 
     out = case / "validation"
     out.mkdir(exist_ok=True)
@@ -123,12 +131,13 @@ def write_outputs(case: Path, result: InclinedPlaneResult, table: pd.DataFrame) 
     errors.to_csv(out / "errors.csv", index=False)
     report.write_markdown_report(
         out / "report.md", "Rough inclined plane: steady Bagnold flow",
-        tables=[("Relative errors against the Bagnold solution (design.md §1.2)", errors)],
+        tables=[("Relative errors against the Bagnold solution (GDR MiDi 2004)", errors),
+                ("Acceptance", report.checks_table(checks))],
         figures=[("u, p and I across the depth", png.name)],
         notes=["The analytic solution includes the air's buoyancy: the grain pressure is "
                "(phi rhoS - rhoAir) g cos(theta) (h - z).",
                "The local mu(I) rheology predicts flow for any depth once tan(theta) > mus: "
-               "it has no hstop (design.md §1.3)."],
+               "it has no hstop (Pouliquen 1999; doc/theory.md)."],
     )
     return png
 
@@ -137,20 +146,19 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("case", type=Path)
     parser.add_argument("--time", default=None)
-    parser.add_argument("--tolerance", type=float, default=None)
+    parser.add_argument("--tolerance", type=float, default=U_L2_TOLERANCE,
+                        help=f"largest relative L2 error of u (default {U_L2_TOLERANCE:g})")
     parser.add_argument("--no-plot", action="store_true")
     args = parser.parse_args(argv)
     result, table = evaluate(args.case, args.time)
+    checks = [report.Check("relative L2 error of u against Bagnold", result.u_l2, args.tolerance)]
     if not args.no_plot:
-        png = write_outputs(args.case, result, table)
+        png = write_outputs(args.case, result, table, checks)
         print(f"plot: {png}")
     print(f"nz {result.nz}, t {result.time:g} s: relative L2 error of u {result.u_l2:.3e}, "
           f"max {result.u_max:.3e}, p {result.p_l2:.3e}, I {result.I_l2:.3e}; "
           f"u(h) {result.u_surface:.5f} m/s (exact {result.u_surface_exact:.5f})")
-    if args.tolerance is not None and not result.u_l2 <= args.tolerance:
-        print(f"FAILED: relative L2 error of u {result.u_l2:.3e} > {args.tolerance:g}")
-        return 1
-    return 0
+    return report.conclude(checks, args.case / "validation")
 
 
 if __name__ == "__main__":

@@ -1,21 +1,41 @@
-"""PNG figures of the validation cases (matplotlib, Agg canvas, no pyplot global state).
+"""Figures of the validation cases (matplotlib, Agg canvas, no pyplot global state).
 
-Each function writes one PNG and returns its path.
+Each function writes a PNG and, beside it with the same stem, a PDF (vector graphics with
+TrueType fonts, for papers), and returns the PNG's path.  Every figure keeps to these rules:
+
+- an axis label carries its unit in brackets (``u [m/s]``) or names a dimensionless
+  quantity (``Froude number``, ``depth ratio``, ``relative L2 error``, ``I``);
+- a legend sits in a corner of its axes that no data point, curve, band edge or text
+  crosses, else outside the axes (the figure widens so that the axes keep their size);
+- a colour means one thing throughout a figure; references (analytic solutions, laws,
+  slopes) are black or grey;
+- a run that did not reach a steady state is drawn hollow and labelled
+  :data:`NOT_STEADY`: it is kept out of every fit drawn.
 """
 
 from __future__ import annotations
 
+import math
 import os
+import textwrap
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import matplotlib as mpl
 import numpy as np
 import numpy.typing as npt
+from matplotlib.artist import Artist
 from matplotlib.axes import Axes
-from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+from matplotlib.collections import PathCollection
 from matplotlib.figure import Figure
+from matplotlib.legend import Legend
+from matplotlib.lines import Line2D
+from matplotlib.offsetbox import AnchoredOffsetbox, AnchoredText
+from matplotlib.patches import Patch
 from matplotlib.ticker import NullLocator
+from matplotlib.transforms import Bbox
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -26,24 +46,170 @@ ExactProfile = (npt.ArrayLike | tuple[npt.ArrayLike, npt.ArrayLike]
                 | Callable[[np.ndarray], npt.ArrayLike])
 Series = tuple[npt.ArrayLike, npt.ArrayLike]
 
+#: Resolution of the PNGs [dots per inch]; the PDFs are vector graphics
+DPI = 120
+
+#: Legend label of the runs that did not reach a steady state (drawn hollow, not fitted)
+NOT_STEADY = "not steady, not fitted"
+
+#: Where a legend may go inside its axes, in order of preference
+_INSIDE = ("upper left", "upper right", "lower left", "lower right",
+           "upper center", "lower center", "center left", "center right")
+
+#: Colours of the data series (tab10 without its grey, which marks references here)
+_SERIES_COLOURS = tuple(f"C{k}" for k in (0, 1, 2, 3, 4, 5, 6, 8, 9))
+
+#: Markers of the categories drawn as points, in order
+_MARKERS = "os^Dv<>ph"
+
+#: Sampling step [pixels] along a drawn line when checking what a legend covers
+_STEP = 2.0
+
+#: Clearance [pixels] between a legend inside the axes and the data
+_CLEARANCE = 3.0
+
+
+def _colour(k: int) -> str:
+    return _SERIES_COLOURS[k % len(_SERIES_COLOURS)]
+
+
+def _grid(nrows: int, ncols: int, width: float, height: float) -> tuple[Figure, np.ndarray]:
+    """A figure of nrows x ncols panels, each ``width`` x ``height`` inches."""
+    fig = Figure(figsize=(width * ncols, height * nrows), dpi=DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig, fig.subplots(nrows, ncols, squeeze=False)
+
 
 def _figure(n_panels: int = 1, width: float = 5.0,
             height: float = 4.0) -> tuple[Figure, list[Axes]]:
-    fig = Figure(figsize=(width * n_panels, height), layout="constrained")
-    FigureCanvasAgg(fig)
-    axes = fig.subplots(1, n_panels, squeeze=False)[0]
-    return fig, list(axes)
+    fig, axes = _grid(1, n_panels, width, height)
+    return fig, list(axes[0])
 
 
-def _save(fig: Figure, path: PathLike, dpi: int = 120) -> Path:
+# ---------------------------------------------------------------------------------------
+# Legends off the data
+
+def _sampled(xy: np.ndarray) -> np.ndarray:
+    """The points of a polyline in display coordinates, with every segment sampled each
+    :data:`_STEP` pixels (at most 4000 samples per segment: parts far outside the axes
+    are clipped anyway)."""
+    if len(xy) < 2:
+        return xy
+    parts = [xy[:1]]
+    for a, b in zip(xy[:-1], xy[1:]):
+        n = int(min(4000, max(1, math.ceil(float(np.hypot(*(b - a))) / _STEP))))
+        s = np.linspace(0.0, 1.0, n + 1)[1:, None]
+        parts.append(a + s * (b - a))
+    return np.concatenate(parts)
+
+
+def _finite(xy: np.ndarray) -> np.ndarray:
+    return xy[np.isfinite(xy).all(axis=1)] if xy.size else xy.reshape(0, 2)
+
+
+def _data_points(ax: Axes) -> np.ndarray:
+    """Display coordinates of what a legend must not cover: the markers of ax, its curves
+    sampled every few pixels, and the edges of its filled bands (their inside is shading)."""
+    points = [np.empty((0, 2))]
+    for line in ax.get_lines():
+        if not line.get_visible():
+            continue
+        xy = _finite(line.get_transform().transform(np.asarray(line.get_xydata(), float)))
+        drawn = line.get_linestyle() not in ("None", "none", "", " ")
+        points.append(_sampled(xy) if drawn else xy)
+    for coll in ax.collections:
+        if not coll.get_visible():
+            continue
+        if isinstance(coll, PathCollection):
+            points.append(_finite(coll.get_offset_transform().transform(coll.get_offsets())))
+            continue
+        transform = coll.get_transform()
+        for path in coll.get_paths():
+            points.append(_sampled(_finite(transform.transform(path.vertices))))
+    return np.concatenate(points)
+
+
+def _covers(box: Bbox, points: np.ndarray, others: Sequence[Bbox]) -> bool:
+    b = box.padded(_CLEARANCE)
+    inside = ((points[:, 0] >= b.x0) & (points[:, 0] <= b.x1)
+              & (points[:, 1] >= b.y0) & (points[:, 1] <= b.y1))
+    return bool(inside.any()) or any(b.overlaps(o) for o in others)
+
+
+def _boxes(ax: Axes) -> list[Legend | AnchoredOffsetbox]:
+    """The legend and the anchored notes of ax."""
+    found: list[Legend | AnchoredOffsetbox] = [a for a in ax.artists
+                                              if isinstance(a, AnchoredOffsetbox)]
+    legend = ax.get_legend()
+    return ([legend] if legend is not None else []) + found
+
+
+def _set_loc(box: Legend | AnchoredOffsetbox, loc: str) -> None:
+    if isinstance(box, Legend):
+        box.set_loc(loc)
+    else:
+        box.loc = AnchoredOffsetbox.codes[loc]
+
+
+def _place_boxes(fig: Figure) -> None:
+    """Put every legend and note of the figure's axes in the first corner that leaves the
+    data, the texts and the other boxes of its axes uncovered, else out to the right of
+    its axes, widening the figure by the box.  A box moved out narrows the layout, which
+    may bring data under a box placed before: placing repeats until nothing moves."""
+    outside: set[int] = set()
+    for _ in range(len(fig.axes) + 2):
+        fig.draw_without_rendering()
+        renderer: RendererAgg = fig.canvas.get_renderer()
+        moved = False
+        for ax in fig.axes:
+            points = _data_points(ax)
+            taken = [t.get_window_extent(renderer) for t in ax.texts if t.get_visible()]
+            for box in _boxes(ax):
+                if id(box) in outside:
+                    continue
+                for loc in _INSIDE:
+                    _set_loc(box, loc)
+                    extent = box.get_window_extent(renderer)
+                    if not _covers(extent, points, taken):
+                        break
+                else:
+                    _set_loc(box, "upper left")
+                    box.set_bbox_to_anchor((1.02, 1.0), transform=ax.transAxes)
+                    fig.set_figwidth(fig.get_figwidth() + extent.width / fig.dpi + 0.1)
+                    outside.add(id(box))
+                    moved = True
+                    continue
+                taken.append(extent)
+        if not moved:
+            return
+
+
+def _note(ax: Axes, text: str, width: int = 48) -> None:
+    """A framed note in ax, placed like a legend (off the data)."""
+    box = AnchoredText(textwrap.fill(text, width), loc="upper left",
+                       prop={"fontsize": "x-small"}, frameon=True)
+    box.patch.set_alpha(0.85)
+    ax.add_artist(box)
+
+
+def _save(fig: Figure, path: PathLike) -> Path:
+    """Place the legends off the data, write the PNG at ``path`` and a PDF of the same
+    stem beside it; the PNG's path."""
     out = Path(path)
+    if out.suffix.lower() != ".png":
+        raise ValueError(f"{out}: a figure's path ends in .png (its PDF goes beside it)")
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=dpi, format="png")
+    _place_boxes(fig)
+    fig.savefig(out, dpi=DPI, format="png")
+    # TrueType fonts in the PDF (journals refuse Type 3), no creation date (re-runs
+    # write the same bytes)
+    with mpl.rc_context({"pdf.fonttype": 42}):
+        fig.savefig(out.with_suffix(".pdf"), format="pdf", metadata={"CreationDate": None})
     return out
 
 
 def _finish(fig: Figure, axes: Sequence[Axes], path: PathLike, title: str = "") -> Path:
-    """Grid and legend on every panel, the title, and the PNG."""
+    """Grid and legend on every panel, the title, and the figure files."""
     for axis in axes:
         axis.grid(alpha=0.3)
         axis.legend(fontsize="x-small")
@@ -51,6 +217,28 @@ def _finish(fig: Figure, axes: Sequence[Axes], path: PathLike, title: str = "") 
         fig.suptitle(title, fontsize="medium")
     return _save(fig, path)
 
+
+class _ColourKey:
+    """One colour per series name across all panels of a figure."""
+
+    def __init__(self) -> None:
+        self._names: dict[str, str] = {}
+
+    def __call__(self, name: str) -> str:
+        return self._names.setdefault(name, _colour(len(self._names)))
+
+
+def _steady_mask(steady: Sequence[bool] | npt.ArrayLike | None, n: int) -> np.ndarray:
+    if steady is None:
+        return np.ones(n, dtype=bool)
+    mask = np.asarray(steady, dtype=bool)
+    if mask.shape != (n,):
+        raise ValueError(f"steady has shape {mask.shape}, the data {n} points")
+    return mask
+
+
+# ---------------------------------------------------------------------------------------
+# Figures
 
 def _exact_curve(z: np.ndarray, exact: ExactProfile) -> tuple[np.ndarray, np.ndarray]:
     if callable(exact):
@@ -66,8 +254,9 @@ def _exact_curve(z: np.ndarray, exact: ExactProfile) -> tuple[np.ndarray, np.nda
 
 def plot_profiles(z: npt.ArrayLike, numeric: Mapping[str, npt.ArrayLike],
                   exact: Mapping[str, ExactProfile], path: PathLike, title: str = "",
-                  z_label: str = "z") -> Path:
-    """Profiles across the depth, one panel per quantity (e.g. u, I, p).
+                  z_label: str = "height above the base z [m]") -> Path:
+    """Profiles across the depth, one panel per quantity (e.g. ``u [m/s]``, ``I``); the
+    names are the horizontal axes' labels, so they carry their units.
 
     Numerical values as markers, the analytic solution as a line; the quantity is on the
     horizontal axis and ``z`` vertical.  Quantities in ``exact`` but not in ``numeric``
@@ -84,11 +273,11 @@ def plot_profiles(z: npt.ArrayLike, numeric: Mapping[str, npt.ArrayLike],
             ax.plot(ve, ze, "-", color="k", lw=1.2, label="analytic")
         if name in numeric:
             ax.plot(np.asarray(numeric[name], dtype=float), zn, "o", ms=3.5, mfc="none",
-                    color="C0", label="numeric")
+                    color="C0", label="granularInterFoam")
         ax.set_xlabel(name)
         ax.set_ylabel(z_label)
         ax.grid(alpha=0.3)
-    axes[0].legend(loc="best", fontsize="small")
+    axes[0].legend(fontsize="small")
     if title:
         fig.suptitle(title)
     return _save(fig, path)
@@ -98,23 +287,38 @@ def plot_convergence(N: npt.ArrayLike, errors: npt.ArrayLike, path: PathLike,
                      reference_orders: Sequence[float] = (1, 2),
                      extra_series: Mapping[str, Series] | None = None,
                      title: str = "", label: str = "granularInterFoam",
-                     ylabel: str = "relative L2 error") -> Path:
-    """Log-log error against resolution, with slopes ``N^-p`` through the first point.
+                     ylabel: str = "relative L2 error",
+                     steady: Sequence[bool] | None = None,
+                     fit: tuple[float, float] | None = None) -> Path:
+    """Log-log error against resolution, with reference slopes ``N^-p`` through the first
+    point.
 
     ``extra_series``: other results, e.g. ``{"Gerris": ([8, 16, 32, 64],
-    [3.6e-2, 1.2e-2, 3.3e-3, 8.7e-4])}``.
+    [3.6e-2, 1.2e-2, 3.3e-3, 8.7e-4])}``.  ``steady``: which runs reached a steady
+    state (the others are drawn hollow); ``fit``: ``(p, C)`` of ``error = C N^-p``
+    fitted to the steady runs, drawn over their range.
     """
     n, e = np.asarray(N, dtype=float), np.asarray(errors, dtype=float)
+    ok = _steady_mask(steady, n.size)
     fig, (ax,) = _figure()
-    ax.loglog(n, e, "o-", label=label)
+    order = np.argsort(n)
+    ax.loglog(n[order], e[order], "-", color="C0", lw=1)
+    ax.loglog(n[ok], e[ok], "o", color="C0", label=label)
+    if not ok.all():
+        ax.loglog(n[~ok], e[~ok], "o", mfc="none", color="C0", label=NOT_STEADY)
+    if fit is not None and ok.any():
+        p, constant = fit
+        nn = np.array([n[ok].min(), n[ok].max()])
+        ax.loglog(nn, constant * nn ** (-p), "--", color="C0", lw=1,
+                  label=f"least squares, steady runs: order {p:.2f}")
     for k, (name, (n2, e2)) in enumerate((extra_series or {}).items()):
         ax.loglog(np.asarray(n2, float), np.asarray(e2, float), "s--", label=name,
-                  color=f"C{k + 1}")
+                  color=_colour(k + 1))
     span = np.array([n.min(), n.max()])
-    for p in reference_orders:
-        ax.loglog(span, e[np.argmin(n)] * (span / span[0]) ** (-p), ":", color="grey", lw=1)
-        ax.annotate(f"order {p:g}", (span[1], e[np.argmin(n)] * (span[1] / span[0]) ** (-p)),
-                    fontsize="small", color="grey")
+    first = e[np.argmin(n)]
+    for k, p in enumerate(reference_orders):
+        ax.loglog(span, first * (span / span[0]) ** (-p), (":", "-.", (0, (5, 2, 1, 2)))[k % 3],
+                  color="grey", lw=1, label=f"order {p:g}")
     ticks = sorted({float(v) for v in n} | {float(v) for _, (n2, _) in (extra_series or {}).items()
                                             for v in np.asarray(n2, float)})
     ax.set_xticks(ticks, [f"{v:g}" for v in ticks])
@@ -130,26 +334,34 @@ def plot_convergence(N: npt.ArrayLike, errors: npt.ArrayLike, path: PathLike,
 
 def plot_flow_rule(h_over_hstop: npt.ArrayLike, froude: npt.ArrayLike, path: PathLike,
                    beta: float = 0.136, bagnold: Series | None = None, title: str = "",
-                   froude_label: str = r"$\bar u/\sqrt{gh}$",
-                   unsteady: Series | None = None) -> Path:
-    """Froude number against ``h / hstop``: simulated points, the Bagnold prediction of the
-    local rheology (a curve ``(h/hstop, Fr)``) and Pouliquen's rule ``Fr = beta h / hstop``."""
+                   froude_label: str = r"Froude number $\bar u/\sqrt{gh}$",
+                   unsteady: Series | None = None, fitted_beta: float | None = None) -> Path:
+    """Froude number against ``h / hstop``: the steady simulated points (fitted by
+    ``Fr = fitted_beta h/hstop`` when given), the ``unsteady`` ones hollow, the Bagnold
+    prediction of the local rheology (a curve ``(h/hstop, Fr)``) and Pouliquen's rule
+    ``Fr = beta h / hstop``."""
     x, fr = np.asarray(h_over_hstop, dtype=float), np.asarray(froude, dtype=float)
+    ux, ufr = ((np.asarray(unsteady[0], float), np.asarray(unsteady[1], float))
+               if unsteady is not None else (np.empty(0), np.empty(0)))
     fig, (ax,) = _figure()
-    xmax = 1.1 * float(max(x.max() if x.size else 0.0,
-                           np.max(bagnold[0]) if bagnold is not None else 0.0,
-                           np.max(unsteady[0]) if unsteady is not None and len(unsteady[0]) else 0.0))
+    xmax = 1.1 * float(max(x.max() if x.size else 0.0, ux.max() if ux.size else 0.0,
+                           np.max(bagnold[0]) if bagnold is not None else 0.0))
     line = np.array([0.0, xmax])
     ax.plot(line, beta * line, "-", color="k",
-            label=rf"Pouliquen $\beta h/h_{{stop}}$, $\beta$={beta:g}")
+            label=rf"Pouliquen, $\beta$ = {beta:g}")
     if bagnold is not None:
-        ax.plot(np.asarray(bagnold[0], float), np.asarray(bagnold[1], float), "--", color="C1",
-                label="Bagnold, local $\\mu(I)$")
-    ax.plot(x, fr, "o", color="C0", label="simulation")
-    if unsteady is not None and len(unsteady[0]):
-        ax.plot(np.asarray(unsteady[0], float), np.asarray(unsteady[1], float), "o",
-                mfc="none", color="C0", label="simulation, not steady at its end time")
-    ax.set_xlabel(r"$h/h_{stop}(\theta)$")
+        ax.plot(np.asarray(bagnold[0], float), np.asarray(bagnold[1], float), "--",
+                color="0.45", label="Bagnold, local $\\mu(I)$")
+    ax.plot(x, fr, "o", color="C0",
+            label="granularInterFoam, steady")
+    if ux.size:
+        ax.plot(ux, ufr, "o", mfc="none", color="C0",
+                label=NOT_STEADY if fitted_beta is not None else "not steady")
+    if fitted_beta is not None and x.size:
+        fit_x = np.array([0.0, x.max()])
+        ax.plot(fit_x, fitted_beta * fit_x, "-.", color="C0", lw=1,
+                label=rf"least squares, steady runs: $\beta$ = {fitted_beta:.3f}")
+    ax.set_xlabel(r"depth ratio $h/h_{stop}(\theta)$")
     ax.set_ylabel(froude_label)
     ax.set_xlim(0, xmax)
     ax.set_ylim(bottom=0)
@@ -163,16 +375,17 @@ def plot_flow_rule(h_over_hstop: npt.ArrayLike, froude: npt.ArrayLike, path: Pat
 def plot_time_series(times: npt.ArrayLike, series: Mapping[str, npt.ArrayLike], path: PathLike,
                      title: str = "", ylabel: str = "", logy: bool = False,
                      vlines: Mapping[str, float] | None = None) -> Path:
-    """Quantities against time; ``vlines`` marks instants, e.g. ``{"steady (0.1%)": 4.0}``."""
+    """Quantities against time [s]; ``vlines`` marks instants, e.g. ``{"steady (0.1%)": 4.0}``
+    (grey, one line style each).  ``ylabel`` carries the unit."""
     t = np.asarray(times, dtype=float)
     fig, (ax,) = _figure(width=6.0)
-    for name, values in series.items():
-        ax.plot(t, np.asarray(values, dtype=float), "-", label=name)
+    for k, (name, values) in enumerate(series.items()):
+        ax.plot(t, np.asarray(values, dtype=float), "-", color=_colour(k), label=name)
     for k, (name, at) in enumerate((vlines or {}).items()):
-        ax.axvline(at, ls="--", color=f"C{k + len(series)}", label=name)
+        ax.axvline(at, ls=("--", ":", "-.")[k % 3], color="grey", label=name)
     if logy:
         ax.set_yscale("log")
-    ax.set_xlabel("t")
+    ax.set_xlabel("time t [s]")
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small")
@@ -188,54 +401,70 @@ def plot_heap_profile(depth: npt.ArrayLike, u: npt.ArrayLike, exact: Series, hc:
 
     ``exact`` is (depth, u) of the semi-analytic profile; ``hc`` the flowing depth of the
     formula, drawn as a line (and the simulated one dashed, when given).  The log panel
-    shows the static zone below ``hc``; ``note`` is printed in it.
+    shows the static zone below ``hc``; ``note`` is printed in it, off the data.
     """
     y, v = np.asarray(depth, dtype=float), np.asarray(u, dtype=float)
     ye, ve = (np.asarray(a, dtype=float) for a in exact)
     fig, axes = _figure(2, width=4.6, height=4.6)
     for ax, log in zip(axes, (False, True)):
         flowing = ve > 0
-        ax.plot(ve[flowing] if log else ve, ye[flowing] if log else ye, "-", color="C0",
+        ax.plot(ve[flowing] if log else ve, ye[flowing] if log else ye, "-", color="k",
                 label="semi-analytic (local μ(I))")
         shown = v > 0 if log else np.ones_like(v, dtype=bool)
-        ax.plot(v[shown], y[shown], "o", ms=3, color="C1", label="granularInterFoam")
+        ax.plot(v[shown], y[shown], "o", ms=3, color="C0", label="granularInterFoam")
         ax.axhline(hc, color="k", ls=":", label=f"$h_c$ = W(tanθ − μs)/μw = {hc * 1e3:.3g} mm")
         if hc_simulated is not None:
-            ax.axhline(hc_simulated, color="C1", ls="--",
+            ax.axhline(hc_simulated, color="C0", ls="--",
                        label=f"$h_c$ simulated = {hc_simulated * 1e3:.3g} mm")
         ax.set_ylim(float(y.max()) * 1.02, 0)
         ax.set_ylabel("depth below the surface y [m]")
-        ax.set_xlabel("u [m/s]" + (" (log)" if log else ""))
+        ax.set_xlabel("u [m/s]" + (", log scale" if log else ""))
         if log:
             ax.set_xscale("log")
             if note:
-                ax.text(0.03, 0.97, note, transform=ax.transAxes, fontsize="x-small",
-                        va="top", wrap=True)
+                _note(ax, note)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize="x-small", loc="lower right")
+    axes[0].legend(fontsize="x-small")
     if title:
         fig.suptitle(title, fontsize="medium")
     return _save(fig, path)
 
 
 def plot_flowing_depth_law(hc_over_W_formula: npt.ArrayLike, hc_over_W: npt.ArrayLike,
-                           labels: Sequence[str], path: PathLike, title: str = "") -> Path:
-    """Simulated flowing depth hc/W against the formula (tanθ − μs)/μw, one marker per run."""
+                           labels: Sequence[str], path: PathLike, title: str = "",
+                           steady: Sequence[bool] | None = None,
+                           fitted_slope: float | None = None) -> Path:
+    """Simulated flowing depth hc/W against the formula (tanθ − μs)/μw, one colour and
+    marker per label (e.g. the width); the runs not ``steady`` hollow, and the slope of
+    the steady runs' least-squares line through the origin when given."""
     x, y = np.asarray(hc_over_W_formula, dtype=float), np.asarray(hc_over_W, dtype=float)
+    ok = _steady_mask(steady, x.size)
     fig, (ax,) = _figure(width=5.2, height=4.6)
     groups: dict[str, list[int]] = {}
     for i, label in enumerate(labels):
         groups.setdefault(label, []).append(i)
     for k, (label, idx) in enumerate(groups.items()):
-        ax.plot(x[idx], y[idx], "os^dv<>"[k % 7], color=f"C{k}", label=label)
-    top = float(max(x.max(), y.max())) * 1.1
+        members = np.array(idx)
+        good, bad = members[ok[members]], members[~ok[members]]
+        marker = _MARKERS[k % len(_MARKERS)]
+        ax.plot(x[good], y[good], marker, color=_colour(k), label=label)
+        if bad.size:
+            ax.plot(x[bad], y[bad], marker, mfc="none", color=_colour(k))
+    if not ok.all():
+        ax.plot([], [], "o", mfc="none", color="0.3",
+                label=NOT_STEADY if fitted_slope is not None else "not steady")
+    finite = np.concatenate([x[np.isfinite(x)], y[np.isfinite(y)]])
+    top = float(finite.max()) * 1.1
     line = np.array([0.0, top])
     ax.plot(line, line, "k-", lw=1, label="$h_c/W = (\\tan θ − μ_s)/μ_w$")
     ax.fill_between(line, 0.95 * line, 1.05 * line, color="k", alpha=0.08, label="±5 %")
+    if fitted_slope is not None:
+        ax.plot(line, fitted_slope * line, "-.", color="0.4", lw=1,
+                label=f"least squares, steady runs: slope {fitted_slope:.3f}")
     ax.set_xlim(0, top)
     ax.set_ylim(0, top)
-    ax.set_xlabel("(tanθ − μs)/μw")
-    ax.set_ylabel("simulated $h_c$/W")
+    ax.set_xlabel("predicted depth ratio $h_c/W = (\\tan θ − μ_s)/μ_w$")
+    ax.set_ylabel("simulated depth ratio $h_c/W$")
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small")
     if title:
@@ -246,24 +475,25 @@ def plot_flowing_depth_law(hc_over_W_formula: npt.ArrayLike, hc_over_W: npt.Arra
 def plot_heap_3d(profiles: Mapping[str, Series], quasi2d: Series, hc: float, surface: Series,
                  W: float, path: PathLike, title: str = "") -> Path:
     """3D heap flow: u against depth for several columns with the quasi-2D solution
-    (left), and the surface velocity across the width (right)."""
+    (left), and the surface velocity across the width (right).  Colour: the column;
+    black: the quasi-2D solution; dark grey: the profile across the width."""
     fig, (ax, bx) = _figure(2, width=4.8, height=4.6)
     ye, ue = (np.asarray(a, dtype=float) for a in quasi2d)
     ax.plot(ue, ye, "k-", lw=1, label="quasi-2D semi-analytic")
     for k, (name, (y, u)) in enumerate(profiles.items()):
-        ax.plot(np.asarray(u, dtype=float), np.asarray(y, dtype=float), "osd^"[k % 4],
-                ms=3, color=f"C{k}", label=name)
+        ax.plot(np.asarray(u, dtype=float), np.asarray(y, dtype=float),
+                _MARKERS[k % len(_MARKERS)], ms=3, color=_colour(k), label=name)
     ax.axhline(hc, color="k", ls=":", label=f"$h_c$ quasi-2D = {hc * 1e3:.3g} mm")
     ax.set_ylim(float(ye.max()), 0)
     ax.set_xlabel("u [m/s]")
-    ax.set_ylabel("depth below the surface [m]")
+    ax.set_ylabel("depth below the surface y [m]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize="x-small")
     yy, uu = (np.asarray(a, dtype=float) for a in surface)
-    bx.plot(yy / W, uu, "o-", ms=3)
+    bx.plot(yy / W, uu, "o-", ms=3, color="0.25", label="granularInterFoam")
     bx.axhline(float(np.interp(ye.min(), ye, ue)), color="k", ls="--", lw=1,
                label="quasi-2D surface velocity")
-    bx.set_xlabel("position across the width y/W")
+    bx.set_xlabel("relative position across the width y/W")
     bx.set_ylabel("surface velocity [m/s]")
     bx.set_xlim(0, 1)
     bx.set_ylim(bottom=0)
@@ -283,19 +513,22 @@ def plot_chute(x: npt.ArrayLike, surface: Mapping[str, npt.ArrayLike],
     """Chute flow in the manner of Holyoake & McElwaine's Fig. 23: (a) surface
     velocities along the chute, (b) effective friction coefficients along it with
     tanθ, μs and μ2 and the interior where they are compared shaded, (c) surface
-    velocity across the width at several stations, (d) flow depth."""
-    fig = Figure(figsize=(10.0, 7.6), layout="constrained")
-    FigureCanvasAgg(fig)
-    (ax, bx), (cx, dx) = fig.subplots(2, 2)
+    velocity across the width at several stations, (d) flow depth.
+
+    A colour names one series throughout (the centreline is the same colour in (a) and
+    (d)); the stations of (c) are shades of grey, darker downstream.
+    """
+    fig, ((ax, bx), (cx, dx)) = _grid(2, 2, 5.0, 3.8)
+    colour = _ColourKey()
     xs = np.asarray(x, dtype=float)
-    for k, (name, u) in enumerate(surface.items()):
-        ax.plot(xs, np.asarray(u, dtype=float), "-", color=f"C{k}", label=name)
+    for name, u in surface.items():
+        ax.plot(xs, np.asarray(u, dtype=float), "-", color=colour(name), label=name)
     ax.set_xlabel("distance down the chute x [m]")
     ax.set_ylabel("velocity [m/s]")
     ax.set_title("(a) surface velocities", fontsize="medium", loc="left")
     for k, (name, m) in enumerate(mu.items()):
-        bx.plot(xs, np.asarray(m, dtype=float), "-" if k % 2 == 0 else "--", color=f"C{k}",
-                label=name)
+        bx.plot(xs, np.asarray(m, dtype=float), "-" if k % 2 == 0 else "--",
+                color=colour(f"μ {name}"), label=name)
     bx.axhline(tan_theta, color="k", lw=1, label=f"tanθ = {tan_theta:.3f}")
     for value, name in zip(mu_range, ("μs", "μ2")):
         bx.axhline(value, color="grey", ls=":", lw=1)
@@ -307,14 +540,16 @@ def plot_chute(x: npt.ArrayLike, surface: Mapping[str, npt.ArrayLike],
     bx.set_title("(b) effective friction", fontsize="medium", loc="left")
     y, profiles = across
     ys = np.asarray(y, dtype=float) / W
+    shades = np.linspace(0.65, 0.0, max(len(profiles), 2))
     for k, (name, u) in enumerate(profiles.items()):
-        cx.plot(ys, np.asarray(u, dtype=float), "o-", ms=3, color=f"C{k}", label=f"x = {name}")
+        cx.plot(ys, np.asarray(u, dtype=float), "-", marker=_MARKERS[k % len(_MARKERS)],
+                ms=3, color=str(round(float(shades[k]), 3)), label=f"x = {name}")
     cx.set_xlim(0, 1)
-    cx.set_xlabel("position across the width y/W")
+    cx.set_xlabel("relative position across the width y/W")
     cx.set_ylabel("surface velocity [m/s]")
     cx.set_title("(c) across the width", fontsize="medium", loc="left")
-    for k, (name, h) in enumerate(depth.items()):
-        dx.plot(xs, 1e3 * np.asarray(h, dtype=float), "-", color=f"C{k}", label=name)
+    for name, h in depth.items():
+        dx.plot(xs, 1e3 * np.asarray(h, dtype=float), "-", color=colour(name), label=name)
     dx.set_ylim(bottom=0)
     dx.set_xlabel("distance down the chute x [m]")
     dx.set_ylabel("flow depth [mm]")
@@ -322,41 +557,66 @@ def plot_chute(x: npt.ArrayLike, surface: Mapping[str, npt.ArrayLike],
     return _finish(fig, (ax, bx, cx, dx), path, title)
 
 
+#: Fill style of each regime of the chute study: filled only when steady
+_REGIME_FILL = {"steady": "full", "developing": "left", "accelerating": "none",
+                "decelerating": "none"}
+
+
 def plot_chute_study(table: pd.DataFrame, profiles: Mapping[str, pd.DataFrame],
                      steady_mu: float, path: PathLike) -> Path:
-    """Chute study: (a) centreline surface velocity along the chute for every run
-    (colour: θ; line style: q), (b) the effective friction over x/L = 0.6–0.9
-    against θ, split into base and walls, with tanθ and the band where the
-    flow counts as steady; marker: the regime."""
-    fig, (ax, bx) = _figure(2, width=5.2, height=4.4)
+    """Chute study: (a) centreline surface velocity along the chute for every run,
+    (b) the effective friction over x/L = 0.6–0.9 against θ, base + walls (markers) and
+    base alone (bars, joined to them: the walls' share), with tanθ and the band where the
+    flow counts as steady.
+
+    In both panels colour is θ and marker (with line style in (a)) is q; in (b) the fill
+    is the regime: filled steady, half filled developing, hollow accelerating or
+    decelerating (below or above the band).  One legend for both, right of the panels.
+    """
+    fig, (ax, bx) = _figure(2, width=5.0, height=4.4)
     thetas = sorted(set(table["theta [deg]"]))
     fluxes = sorted(set(table["q [kg/s]"]))
     styles = ("--", "-", ":", "-.")
     for (_, row), (name, along) in zip(table.iterrows(), profiles.items()):
         k, j = thetas.index(row["theta [deg]"]), fluxes.index(row["q [kg/s]"])
-        ax.plot(along["x"], along["u_surface_centre"], styles[j % 4], color=f"C{k}",
-                label=f"θ = {row['theta [deg]']:g}°" if j == len(fluxes) // 2 else None)
-    for j, q in enumerate(fluxes):
-        ax.plot([], [], styles[j % 4], color="k", label=f"q = {q:g} kg/s")
+        xa = np.asarray(along["x"], dtype=float)
+        ax.plot(xa, np.asarray(along["u_surface_centre"], dtype=float), styles[j % 4],
+                color=_colour(k), marker=_MARKERS[j % len(_MARKERS)], ms=4,
+                markevery=max(1, xa.size // 6))
     ax.set_xlabel("distance down the chute x [m]")
     ax.set_ylabel("centreline surface velocity [m/s]")
     ax.set_title("(a) surface velocity", fontsize="medium", loc="left")
     t = np.linspace(min(thetas) - 0.5, max(thetas) + 0.5, 50)
     tan = np.tan(np.radians(t))
-    bx.plot(t, tan, "k-", lw=1, label="tanθ")
-    bx.fill_between(t, tan - steady_mu, tan + steady_mu, color="0.85", label="steady band")
-    markers = {"steady": "o", "developing": "D", "accelerating": "^", "decelerating": "v"}
+    bx.plot(t, tan, "k-", lw=1)
+    bx.fill_between(t, tan - steady_mu, tan + steady_mu, color="0.85")
     for j, q in enumerate(fluxes):
         rows = table[table["q [kg/s]"] == q]
-        th = rows["theta [deg]"].to_numpy() + 0.15 * (j - (len(fluxes) - 1) / 2)
-        bx.plot(th, rows["mu_base"], "s", mfc="none", color=f"C{j}", ms=4)
-        for x, m, r in zip(th, rows["mu_stress"], rows["regime"]):
-            bx.plot(x, m, markers[r], color=f"C{j}", ms=6)
-        bx.plot([], [], "o", color=f"C{j}", label=f"base + walls, q = {q:g}")
-    bx.plot([], [], "s", mfc="none", color="k", label="base alone")
-    for r, m in markers.items():
-        bx.plot([], [], m, color="0.4", label=r)
+        shift = 0.15 * (j - (len(fluxes) - 1) / 2)
+        for _, row in rows.iterrows():
+            k = thetas.index(row["theta [deg]"])
+            th = row["theta [deg]"] + shift
+            bx.plot([th, th], [row["mu_base"], row["mu_stress"]], "-", color=_colour(k), lw=0.8)
+            bx.plot(th, row["mu_base"], "_", color=_colour(k), ms=7, mew=1.5)
+            bx.plot(th, row["mu_stress"], _MARKERS[j % len(_MARKERS)], color=_colour(k),
+                    fillstyle=_REGIME_FILL[row["regime"]], ms=6)
     bx.set_xlabel("chute angle θ [deg]")
-    bx.set_ylabel("effective friction, x/L = 0.6–0.9")
+    bx.set_ylabel("effective friction μ, x/L = 0.6–0.9")
     bx.set_title("(b) friction and regime", fontsize="medium", loc="left")
-    return _finish(fig, (ax, bx), path)
+    for axis in (ax, bx):
+        axis.grid(alpha=0.3)
+    key: list[Artist] = [Line2D([], [], color=_colour(k), lw=2, label=f"θ = {th:g}°")
+                         for k, th in enumerate(thetas)]
+    key += [Line2D([], [], ls=styles[j % 4], marker=_MARKERS[j % len(_MARKERS)], ms=4,
+                   color="k", label=f"q = {q:g} kg/s") for j, q in enumerate(fluxes)]
+    key += [Line2D([], [], ls="none", marker="o", ms=6, color="0.45", fillstyle=fill,
+                   label=label)
+            for fill, label in (("full", "steady"), ("left", "developing"),
+                                ("none", "accelerating (below the band)\n"
+                                         "or decelerating (above)"))]
+    key += [Line2D([], [], ls="none", marker="_", ms=7, mew=1.5, color="0.45",
+                   label="base alone (markers: base + walls)"),
+            Line2D([], [], color="k", lw=1, label="tanθ"),
+            Patch(color="0.85", label=f"steady band, |tanθ − μ| < {steady_mu:g}")]
+    fig.legend(handles=key, loc="outside right upper", fontsize="small")
+    return _save(fig, path)

@@ -1,4 +1,4 @@
-"""Reliability report: ``python -m granular_validation.reliability [OUT]``.
+"""Reliability report: ``python -m granular_validation.reliability [OPTIONS] [OUT]``.
 
 Runs the reliability tests of the suite (every bad input, restart, 2-rank equivalence,
 hydrostatic start, the solver smoke case) with pytest, reads their outcomes and
@@ -7,8 +7,13 @@ durations from pytest's junit XML and writes ``OUT`` (default
 keyword, change, result), the tolerance each other test asserts and what it measured
 (from the test's docstring, so no figure is copied here), and the durations. Then (unless
 ``--no-tutorials``) every tutorial's ``Allrun`` on its default settings, each in a scratch
-copy: whether it reached its endTime, its wall time and the last line it printed. The
-report is written even when a test fails; the exit status is then 1.
+copy: whether it reached its endTime, its wall time and the last line it printed.
+Then (unless ``--no-mutations``) the seeded mutation test of the tutorials
+(:mod:`granular_validation.mutation`, ``--mutations N`` runs, default 300, ``--seed S``):
+its counts (refused, ran, crashed, unclear) per tutorial and per file, and every crashed
+or unclear run with its message. The report is written even when a test fails; the exit
+status is then 1, as it is when a tutorial stops early or a mutation run crashes or is
+unclear.
 """
 
 from __future__ import annotations
@@ -21,6 +26,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import argparse
 import time
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Sequence
@@ -31,7 +37,7 @@ from types import ModuleType
 
 import pandas as pd
 
-from . import report
+from . import mutation, report
 
 VALIDATION_DIR = Path(__file__).resolve().parents[1]
 TESTS_DIR = VALIDATION_DIR / "tests"
@@ -147,9 +153,11 @@ def _bad_rheology(test_id: str) -> BadInput:
 
 
 def _bad_solver_input(test_id: str) -> BadInput:
-    _, case, file, entry, value, keyword = _row(
+    # The keyword changed (the last part of the entry's scoped name); the test's own
+    # keyword column is a fragment of the message it expects ("did you mean 'rho'?")
+    _, case, file, entry, value, _ = _row(
         import_test_module("test_bad_input").BAD_SOLVER_INPUT, test_id)
-    return BadInput(f"{case}/{file}", keyword, _change(entry, value))
+    return BadInput(f"{case}/{file}", entry.rsplit(".", 1)[-1], _change(entry, value))
 
 
 def _bad_case_settings(test_id: str) -> BadInput:
@@ -245,7 +253,13 @@ def openfoam_version() -> str:
 
 
 def git_commit() -> str:
-    """Short commit of the project, with a mark when the working tree has changes."""
+    """Short commit of the project, with a mark when the working tree has changes.
+
+    "unknown" outside a git clone (a source archive) or without git installed.
+    """
+    if shutil.which("git") is None:
+        return "unknown (git not installed)"
+
     def git(*args: str) -> str:
         proc = subprocess.run(["git", "-C", str(VALIDATION_DIR.parent), *args],
                               capture_output=True, text=True)
@@ -345,11 +359,58 @@ def run_tutorials(scratch: Path) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: Runs of the seeded mutation test in the report (at least 300: issue 18)
+MUTATION_RUNS = 300
+
+
+def run_mutations(runs: int, seed: int) -> mutation.Batch:
+    """The seeded mutation test of every tutorial, two runs at a time (progress on stderr)."""
+    def progress(k: int, r: mutation.Result) -> None:
+        print(f"mutation {k + 1}/{runs}: {r.outcome} {r.tutorial}/{r.file} {r.entry} = "
+              f"'{r.value}' ({r.wall_time:.1f} s)", file=sys.stderr, flush=True)
+
+    return mutation.run_batch(runs, seed, jobs=2, progress=progress)
+
+
+def mutation_tables(batch: mutation.Batch) -> tuple[list[tuple[str, pd.DataFrame]], list[str]]:
+    """The report's tables of a mutation batch (counts per tutorial and per file, the
+    crashed and unclear runs) and its notes."""
+    results = list(batch.results)
+    n = mutation.counts(results)
+    tables = [(f"Seeded mutations of the tutorials: {len(results)} runs (seed {batch.seed}): "
+               f"{n['refused']} refused, {n['ran']} ran, {n['crashed']} crashed, "
+               f"{n['unclear']} unclear", mutation.counts_table(results)),
+              ("Seeded mutations per file", mutation.file_counts(results))]
+    bad = mutation.failures(results)
+    if len(bad):
+        tables.append((f"Crashed and unclear mutation runs ({len(bad)})", bad))
+    values = ", ".join(f"`{v}`" if v else "nothing" for v in mutation.VALUES)
+    mean = batch.wall_time * batch.jobs / len(results) if results else float("nan")
+    notes = [f"Mutations: one entry of one file of a tutorial (caseSettings, controlDict, "
+             f"fvSolution, constant/*, sub-dictionaries included) replaced by one of "
+             f"{values}; the tutorial's `./Allrun` then runs in a fresh copy shortened to "
+             f"{mutation.SHORT_STEPS} initial time steps (endTime and writeInterval set "
+             "before the mutation, the chute on a coarse mesh), without its validation "
+             f"step, with a {mutation.DEFAULT_TIMEOUT:g} s wall-clock limit. Refused: a "
+             "non-zero exit whose error message (FOAM FATAL, Error:) names the mutated "
+             "keyword; ran: exit 0 and every field of every time folder finite; crashed: "
+             "a signal or a stack trace; unclear: anything else (a message that does not "
+             "name the keyword, a timeout, a non-finite field). The goal is 0 crashed and "
+             "0 unclear.",
+             f"Mutations: {len(results)} runs in {batch.wall_time:.0f} s, {batch.jobs} at a "
+             f"time ({mean:.1f} s per run); repeat them from `validation/` with "
+             f"`{batch.command()}` (`--keep DIR` keeps the cases, `--csv FILE` every run)."]
+    if not len(bad):
+        notes.append("Mutations: no run crashed and none was unclear.")
+    return tables, notes
+
+
 def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, str],
                  wall_time: float, returncode: int,
-                 tutorials: pd.DataFrame | None = None) -> Path:
-    """Write the reliability report of ``results`` (and of the tutorials' runs, if given)
-    to ``path``; returns the path."""
+                 tutorials: pd.DataFrame | None = None,
+                 mutations: mutation.Batch | None = None) -> Path:
+    """Write the reliability report of ``results`` (and of the tutorials' runs and the
+    mutation batch, if given) to ``path``; returns the path."""
     bad = bad_input_table(results)
     n_failed = sum(r.failed for r in results)
     run = {**machine,
@@ -359,8 +420,9 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
            "wall time of the run [s]": f"{wall_time:.1f}",
            "sum of the test durations [s]": f"{sum(r.duration for r in results):.1f}"}
     n_rejected = int((bad["result"] == "pass").sum())
-    notes = [f"Regenerate with `{COMMAND}` from the repository root (optional argument: "
-             f"the output file, default `validation/RELIABILITY.md`). It runs "
+    notes = [f"Regenerate with `{COMMAND}` from the repository root (options "
+             "`--no-tutorials`, `--no-mutations`, `--mutations N`, `--seed S`; optional "
+             "argument: the output file, default `validation/RELIABILITY.md`). It runs "
              f"`python -m pytest -q -p no:cacheprovider --junitxml=<tmp> {' '.join(TESTS)}` "
              "in `validation/` and reads the junit XML; it writes the report even when a "
              "test fails, and then exits with status 1.",
@@ -393,15 +455,29 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
                      "where grains flow in and out (the chute), V_end − V_first + ∫ outflow "
                      "dt relative to V_first. Min/max alpha: over every MULES solution "
                      "the log reports.")
+    if mutations is not None:
+        more_tables, more_notes = mutation_tables(mutations)
+        tables += more_tables
+        notes += more_notes
     return report.write_markdown_report(
         path, "granularInterFoam: reliability", tables=tables,
         notes=notes, float_format="{:.2f}")
 
 
 def main(argv: list[str]) -> int:
-    with_tutorials = "--no-tutorials" not in argv
-    argv = [a for a in argv if a != "--no-tutorials"]
-    out = Path(argv[0]) if argv else DEFAULT_OUTPUT
+    parser = argparse.ArgumentParser(prog="python -m granular_validation.reliability",
+                                     description="Write validation/RELIABILITY.md.")
+    parser.add_argument("out", nargs="?", type=Path, default=DEFAULT_OUTPUT)
+    parser.add_argument("--no-tutorials", action="store_true",
+                        help="do not run every tutorial's Allrun on its defaults")
+    parser.add_argument("--no-mutations", action="store_true",
+                        help="do not run the seeded mutation test")
+    parser.add_argument("--mutations", type=int, default=MUTATION_RUNS, metavar="N",
+                        help=f"runs of the mutation test (default {MUTATION_RUNS})")
+    parser.add_argument("--seed", type=int, default=mutation.DEFAULT_SEED,
+                        help=f"seed of the mutation test (default {mutation.DEFAULT_SEED})")
+    args = parser.parse_args(argv)
+    out: Path = args.out
     machine = machine_info()
     with tempfile.TemporaryDirectory() as tmp:
         junit = Path(tmp) / "junit.xml"
@@ -411,15 +487,24 @@ def main(argv: list[str]) -> int:
                   file=sys.stderr)
             return 1
         results = parse_junit(junit.read_text())
-        tutorials = run_tutorials(Path(tmp)) if with_tutorials else None
-    write_report(out, results, machine, wall_time, returncode, tutorials)
+        tutorials = None if args.no_tutorials else run_tutorials(Path(tmp))
+    batch = None if args.no_mutations else run_mutations(args.mutations, args.seed)
+    write_report(out, results, machine, wall_time, returncode, tutorials, batch)
+    status = 0
     if tutorials is not None and not tutorials["reached endTime"].all():
         print(f"{out}: a tutorial did not reach its endTime", file=sys.stderr)
-        return 1
+        status = 1
+    if batch is not None:
+        n = mutation.counts(list(batch.results))
+        print(f"{out}: mutations {n}")
+        if n["crashed"] or n["unclear"]:
+            print(f"{out}: {n['crashed']} mutation runs crashed, {n['unclear']} unclear",
+                  file=sys.stderr)
+            status = 1
     failed = [r.test_id for r in results if r.failed]
     print(f"{out}: {len(results)} tests, {len(bad_input_table(results))} bad inputs, "
           f"{len(failed)} failed, {wall_time:.1f} s")
-    return 1 if failed or returncode != 0 else 0
+    return 1 if status or failed or returncode != 0 else 0
 
 
 if __name__ == "__main__":

@@ -1,10 +1,18 @@
-"""Short markdown reports of validation runs (tables, figures, notes)."""
+"""Short markdown reports of validation runs (tables, figures, notes) and their pass/fail checks.
+
+Every tutorial's validation driver ends the same way: its checks (an error against its
+tolerance) go into ``checks.csv`` and the report, each failed one is printed on stderr as
+``FAILED: ...``, and the exit status is 1 if any failed (:func:`conclude`), so that a
+tutorial's ``Allrun`` fails on wrong physics.
+"""
 
 from __future__ import annotations
 
 import math
 import os
+import sys
 from collections.abc import Sequence
+from dataclasses import dataclass
 from numbers import Integral, Real
 from pathlib import Path
 
@@ -56,3 +64,52 @@ def write_markdown_report(path: PathLike, title: str,
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(parts))
     return out
+
+
+@dataclass(frozen=True)
+class Check:
+    """One acceptance criterion of a validation run.
+
+    With a ``tolerance`` it passes when ``|value| <= tolerance`` (a NaN fails); without
+    one, ``value`` is a condition (True passes).
+    """
+
+    name: str
+    value: float | bool
+    tolerance: float | None = None
+
+    @property
+    def passed(self) -> bool:
+        if self.tolerance is None:
+            return bool(self.value)
+        return math.isfinite(float(self.value)) and abs(float(self.value)) <= self.tolerance
+
+    def describe(self) -> str:
+        if self.tolerance is None:
+            return f"{self.name}: {'yes' if self.value else 'no'}"
+        return f"{self.name} {float(self.value):.3e} (tolerance {self.tolerance:g})"
+
+
+def checks_table(checks: Sequence[Check]) -> pd.DataFrame:
+    """The checks as a table: criterion, value, tolerance, passed."""
+    return pd.DataFrame([{"criterion": c.name, "value": c.value,
+                          "tolerance": "" if c.tolerance is None else c.tolerance,
+                          "passed": "yes" if c.passed else "NO"} for c in checks],
+                        columns=["criterion", "value", "tolerance", "passed"])
+
+
+def conclude(checks: Sequence[Check], out_dir: PathLike | None = None) -> int:
+    """Write ``out_dir/checks.csv`` (if given), print each check, return the exit status.
+
+    A passed check is printed on stdout as ``passed: ...``, a failed one on stderr as
+    ``FAILED: ...``; the status is 1 when any failed, else 0.
+    """
+    if out_dir is not None:
+        Path(out_dir).mkdir(parents=True, exist_ok=True)
+        checks_table(checks).to_csv(Path(out_dir) / "checks.csv", index=False)
+    for check in checks:
+        if check.passed:
+            print(f"passed: {check.describe()}")
+        else:
+            print(f"FAILED: {check.describe()}", file=sys.stderr)
+    return 0 if all(c.passed for c in checks) else 1

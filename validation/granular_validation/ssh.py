@@ -6,15 +6,17 @@ Reads the case's ``system/caseSettings`` (θ, H, W, muW and the rheology), the
 ``profile`` sets of the latest (or given) time and the granular diagnostics,
 and compares:
 
-- u(y), y the depth below the free surface, with the semi-analytic profile of
-  design.md §1.4 (μ(I(y)) = tanθ − μw y/W, integrated up from hc; relative L2
-  over the granular column);
+- u(y), y the depth below the free surface, with the semi-analytic profile
+  (μ(I(y)) = tanθ − μw y/W, integrated up from hc; relative L2 over the granular
+  column; doc/theory.md §4.3);
 - the flowing depth, measured by :func:`flowing_depth`, with
   hc = W (tanθ − μs)/μw (Taberlet et al. PRL 2003; Jop et al. JFM 2005).
 
 Writes ``<case>/validation/profile.png`` (u(y) in linear and log scales),
-``report.md`` and ``errors.csv``. With ``--tolerance`` / ``--hc-tolerance`` it exits 1
-when the L2 error of u / the relative error of hc exceeds them.
+``report.md``, ``errors.csv`` and ``checks.csv``. It exits 1 when the L2 error of u or
+the relative error of hc exceeds its tolerance (:data:`U_L2_TOLERANCE`,
+:data:`HC_TOLERANCE`, or ``--tolerance`` / ``--hc-tolerance``). With ``--3d`` (the
+SSH3D cross-section, which has no analytic solution) it checks that the run is steady.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -29,8 +32,14 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
-from . import analytic, compare, foamio, steady
+from . import analytic, compare, foamio, report, steady
 from .caseinfo import friction_law, read_case_settings
+
+#: Largest relative L2 error of u(y) and of hc against the semi-analytic solution that
+#: the tutorial's Allrun accepts (the flowing-depth study over 3 widths and 4 angles stays
+#: within a third of both)
+U_L2_TOLERANCE = 1e-2
+HC_TOLERANCE = 0.03
 
 #: Velocities between these fractions of the surface velocity define the toe of the
 #: flowing layer from which hc is extrapolated (see :func:`flowing_depth`)
@@ -73,8 +82,9 @@ class HeapParameters:
     def velocity(self, depth: npt.ArrayLike) -> np.ndarray:
         """Semi-analytic u at the given depths below the surface."""
         return np.asarray(analytic.ssh_velocity_profile(
-            depth, self.W, self.theta, self.muW, self.law, self.d, self.rho_s, self.phi,
-            self.g, self.rho_ambient), dtype=float)
+            depth, W=self.W, theta=self.theta, muw=self.muW, law=self.law, d=self.d,
+            rho_s=self.rho_s, phi=self.phi, g=self.g, rho_ambient=self.rho_ambient),
+            dtype=float)
 
 
 def flowing_depth(depth: npt.ArrayLike, u: npt.ArrayLike,
@@ -156,9 +166,10 @@ def evaluate(case: str | Path, time: str | None = None) -> tuple[HeapResult, pd.
     return result, pd.DataFrame({"y": y, "u": u, "u_exact": u_ex})
 
 
-def write_outputs(case: Path, result: HeapResult, table: pd.DataFrame) -> Path:
+def write_outputs(case: Path, result: HeapResult, table: pd.DataFrame,
+                  checks: Sequence[report.Check] = ()) -> Path:
     """Plot, csv and markdown report in ``<case>/validation``."""
-    from . import plots, report  # matplotlib only when plotting
+    from . import plots  # matplotlib only when plotting
 
     prm = HeapParameters.from_settings(read_case_settings(case))
     out = case / "validation"
@@ -180,7 +191,8 @@ def write_outputs(case: Path, result: HeapResult, table: pd.DataFrame) -> Path:
     errors.to_csv(out / "errors.csv", index=False)
     report.write_markdown_report(
         out / "report.md", "Confined heap flow (SSH), quasi-2D",
-        tables=[("Against the semi-analytic solution (design.md §1.4)", errors)],
+        tables=[("Against the semi-analytic solution (Taberlet et al. 2003; Jop et al. 2005)",
+                 errors), ("Acceptance", report.checks_table(checks))],
         figures=[("u against depth, linear and log", png.name)],
         notes=["hc simulated: sqrt(u) extrapolated to zero over the samples with "
                f"{HC_WINDOW[0]:g} < u/u(0) < {HC_WINDOW[1]:g} (flowing_depth).",
@@ -264,9 +276,10 @@ def evaluate_3d(case: str | Path, time: str | None = None) -> tuple[Heap3DResult
     return result, tables
 
 
-def write_outputs_3d(case: Path, result: Heap3DResult, tables: dict[str, pd.DataFrame]) -> Path:
+def write_outputs_3d(case: Path, result: Heap3DResult, tables: dict[str, pd.DataFrame],
+                     checks: Sequence[report.Check] = ()) -> Path:
     """Plot (depth profiles, surface velocity across the width), csv and report."""
-    from . import plots, report
+    from . import plots
 
     prm = HeapParameters.from_settings(read_case_settings(case))
     out = case / "validation"
@@ -297,7 +310,8 @@ def write_outputs_3d(case: Path, result: Heap3DResult, tables: dict[str, pd.Data
     errors.to_csv(out / "errors3d.csv", index=False)
     report.write_markdown_report(
         out / "report.md", "Confined heap flow (SSH), 3D cross-section with Coulomb walls",
-        tables=[("Against the quasi-2D solution", errors)],
+        tables=[("Against the quasi-2D solution", errors),
+                ("Acceptance", report.checks_table(checks))],
         figures=[("Depth profiles and surface velocity across the width", png.name)],
         notes=["The quasi-2D model averages the wall friction over the width; in 3D the wall "
                "cells stick where the stress needed is below muW p, and the centre feels the "
@@ -310,41 +324,40 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("case", type=Path)
     parser.add_argument("--time", default=None)
-    parser.add_argument("--tolerance", type=float, default=None,
-                        help="largest relative L2 error of u")
-    parser.add_argument("--hc-tolerance", type=float, default=None,
-                        help="largest relative error of hc")
+    parser.add_argument("--tolerance", type=float, default=U_L2_TOLERANCE,
+                        help=f"largest relative L2 error of u (default {U_L2_TOLERANCE:g})")
+    parser.add_argument("--hc-tolerance", type=float, default=HC_TOLERANCE,
+                        help=f"largest relative error of hc (default {HC_TOLERANCE:g})")
     parser.add_argument("--no-plot", action="store_true")
     parser.add_argument("--3d", dest="three_d", action="store_true",
                         help="a 3D cross-section (SSH3D): compare with the quasi-2D solution")
     args = parser.parse_args(argv)
     if args.three_d:
         result3, tables = evaluate_3d(args.case, args.time)
+        checks = [report.Check("steady: kinetic energy within 1e-3 of its last value over "
+                               "the last 10 % of the run", result3.steady)]
         if not args.no_plot:
-            print(f"plot: {write_outputs_3d(args.case, result3, tables)}")
+            print(f"plot: {write_outputs_3d(args.case, result3, tables, checks)}")
         print(f"t {result3.time:g} s: hc {result3.hc_centre * 1e3:.3f} mm at the centre, "
               f"{result3.hc_mean * 1e3:.3f} mm width-averaged, quasi-2D formula "
               f"{result3.hc_formula * 1e3:.3f} mm; surface velocity {result3.u_surface_centre:.4f} "
               f"m/s at the centre, {result3.u_surface_wall:.4f} at the wall cell, quasi-2D "
               f"{result3.u_surface_quasi2d:.4f}; {'steady' if result3.steady else 'NOT steady'}")
-        return 0
+        return report.conclude(checks, args.case / "validation")
     result, table = evaluate(args.case, args.time)
+    checks = [report.Check("relative L2 error of u against the semi-analytic solution",
+                           result.u_l2, args.tolerance),
+              report.Check("relative error of hc against W (tanθ − μs)/μw", result.hc_error,
+                           args.hc_tolerance)]
     if not args.no_plot:
-        print(f"plot: {write_outputs(args.case, result, table)}")
+        print(f"plot: {write_outputs(args.case, result, table, checks)}")
     print(f"nz {result.nz}, t {result.time:g} s: relative L2 error of u {result.u_l2:.3e}, "
           f"max {result.u_max:.3e}; hc {result.hc_simulated * 1e3:.4f} mm simulated, "
           f"{result.hc_formula * 1e3:.4f} mm formula ({result.hc_error:+.2%}); "
           f"u(0) {result.u_surface:.5f} m/s (exact {result.u_surface_exact:.5f}); "
           f"max u below hc {result.static_zone_max_u:.2e} m/s; "
           f"{'steady' if result.steady else 'NOT steady'}")
-    failed = False
-    if args.tolerance is not None and not result.u_l2 <= args.tolerance:
-        print(f"FAILED: relative L2 error of u {result.u_l2:.3e} > {args.tolerance:g}")
-        failed = True
-    if args.hc_tolerance is not None and not abs(result.hc_error) <= args.hc_tolerance:
-        print(f"FAILED: relative error of hc {result.hc_error:+.3e} beyond {args.hc_tolerance:g}")
-        failed = True
-    return 1 if failed else 0
+    return report.conclude(checks, args.case / "validation")
 
 
 if __name__ == "__main__":

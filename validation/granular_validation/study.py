@@ -13,12 +13,12 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .caseinfo import set_case_setting
+from .caseinfo import set_entry
 from .foamio import FoamOutputError
 
 #: What a copy of a case leaves out: the outputs of runs made in the source folder
 RUN_OUTPUTS = shutil.ignore_patterns("0", "[1-9]*", "0.[0-9]*", "processor*", "postProcessing",
-                                 "log.*", "validation", "polyMesh", "*.msh")
+                                 "log.*", "validation", "images", "polyMesh", "*.msh", "*.foam")
 
 
 @dataclass(frozen=True)
@@ -37,7 +37,7 @@ def prepare(tutorial: Path, case: Path, settings: dict[str, str]) -> Path:
     if (case / "0.orig").is_dir():
         shutil.copytree(case / "0.orig", case / "0")
     for key, value in settings.items():
-        set_case_setting(case, key, value)
+        set_entry(case, "system/caseSettings", key, value)
     # A case meshed otherwise than by blockMesh (gmsh) has its own Allmesh script
     mesher = ["./Allmesh"] if (case / "Allmesh").is_file() else ["blockMesh"]
     for app in (mesher, ["setFields"]):

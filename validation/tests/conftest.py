@@ -14,6 +14,8 @@ TUTORIALS = PROJECT_DIR / "tutorials" / "granularInterFoam"
 TEST_CASES = Path(__file__).resolve().parent / "cases"
 
 from granular_validation import study
+# The tests set entries of their cases as the harness does: ``from conftest import set_entry``
+from granular_validation.caseinfo import set_entry  # noqa: F401  (re-exported)
 
 
 def run(cmd: list[str], cwd: Path, check: bool = True, timeout: float = 900) -> subprocess.CompletedProcess[str]:
@@ -26,14 +28,38 @@ def run(cmd: list[str], cwd: Path, check: bool = True, timeout: float = 900) -> 
     return proc
 
 
-@pytest.fixture(scope="session", autouse=True)
-def foam_environment() -> None:
-    """The tests need the project's environment (source etc/bashrc) and a build (./Allwmake)."""
-    for exe in ("blockMesh", "granularInterFoam", "Test-granularRheology"):
+#: Fixtures that make cases with OpenFOAM: a test using one needs the build
+BUILD_FIXTURES = {"tutorial", "meshed_case"}
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    config.addinivalue_line(
+        "markers", "needs_build: runs OpenFOAM and the project's build (source etc/bashrc, "
+        "./Allwmake); deselect with -m 'not needs_build' to run the pure-Python tests alone")
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Tests that use a case-making fixture need the build, marked or not."""
+    for item in items:
+        if BUILD_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.needs_build)
+
+
+@pytest.fixture(scope="session")
+def _foam_build() -> None:
+    for exe in ("blockMesh", "granularInterFoam", "Test-granularRheology", "granularCheckCase"):
         if shutil.which(exe) is None:
-            pytest.fail(f"{exe} not found on PATH: source {PROJECT_DIR}/etc/bashrc and run ./Allwmake")
+            pytest.fail(f"{exe} not found on PATH: source {PROJECT_DIR}/etc/bashrc and run "
+                        "./Allwmake (or run the pure-Python tests alone: -m 'not needs_build')")
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+
+
+@pytest.fixture(autouse=True)
+def foam_environment(request: pytest.FixtureRequest) -> None:
+    """A test marked needs_build fails at once, with what to do, when there is no build."""
+    if request.node.get_closest_marker("needs_build") is not None:
+        request.getfixturevalue("_foam_build")
 
 
 def copy_case(source: Path, destination: Path) -> Path:
@@ -42,20 +68,6 @@ def copy_case(source: Path, destination: Path) -> Path:
     if (destination / "0.orig").is_dir():
         shutil.copytree(destination / "0.orig", destination / "0")
     return destination
-
-
-def set_entry(case: Path, file: str, entry: str, value: str) -> None:
-    """Set ``entry`` (dotted for sub-dictionaries) of a case file with foamDictionary.
-
-    caseSettings entries are edited in place instead (caseinfo.set_case_setting), so
-    that the entries derived from them with #eval follow.
-    """
-    if file == "system/caseSettings":
-        from granular_validation.caseinfo import set_case_setting
-
-        set_case_setting(case, entry, value)
-        return
-    run(["foamDictionary", "-entry", entry, "-set", value, file], cwd=case)
 
 
 @pytest.fixture

@@ -1,7 +1,8 @@
-"""Unit tests of granular_validation.analytic against closed forms and design.md §1.1-1.4."""
+"""Unit tests of granular_validation.analytic against closed forms (doc/theory.md §2 and §4)."""
 
 from __future__ import annotations
 
+import inspect
 import math
 
 import numpy as np
@@ -9,9 +10,11 @@ import pytest
 
 from granular_validation import analytic as an
 
-# Barker & Gray (JFM 2017) constants, design.md §1.1
+# Barker & Gray (JFM 2017) constants
 BG = dict(mus=0.342, mu2=0.557, I0=0.069, mu_inf=0.05, alpha=1.9)
-# Jop glass beads from the flow rule (design.md §1.3: theta1 = 20.9°, theta2 = 32.76°)
+# ... and those of its three-term branch (mu_extended)
+EXT = {k: BG[k] for k in ("mus", "mu2", "I0", "mu_inf")}
+# Jop glass beads from the flow rule (Pouliquen 1999: theta1 = 20.9°, theta2 = 32.76°)
 JOP_DESIGN = an.JopLaw(math.tan(math.radians(20.9)), math.tan(math.radians(32.76)), 0.279)
 JOP_2006 = an.JopLaw(0.38, 0.64, 0.279)          # Jop, Forterre & Pouliquen, Nature 2006
 LAGREE = an.JopLaw(0.32, 0.60, 0.4)              # Lagrée, Staron & Popinet JFM 2011
@@ -44,24 +47,23 @@ def test_derivatives_match_finite_differences(I):
     law = an.BarkerGrayLaw(**BG)
     np.testing.assert_allclose(an.dmu_jop(I, 0.38, 0.64, 0.279),
                                fd(lambda x: an.mu_jop(x, 0.38, 0.64, 0.279), I), rtol=1e-7)
-    np.testing.assert_allclose(an.dmu_extended(I, 0.342, 0.557, 0.069, 0.05),
-                               fd(lambda x: an.mu_extended(x, 0.342, 0.557, 0.069, 0.05), I),
-                               rtol=1e-7)
+    np.testing.assert_allclose(an.dmu_extended(I, **EXT),
+                               fd(lambda x: an.mu_extended(x, **EXT), I), rtol=1e-7)
     np.testing.assert_allclose(law.dmu(I), fd(law.mu, I), rtol=1e-6)
 
 
 def test_extended_law_reduces_to_jop():
     I = np.geomspace(1e-6, 1e3, 50)
-    np.testing.assert_allclose(an.mu_extended(I, 0.38, 0.64, 0.279, 0.0),
+    np.testing.assert_allclose(an.mu_extended(I, mus=0.38, mu2=0.64, I0=0.279, mu_inf=0.0),
                                an.mu_jop(I, 0.38, 0.64, 0.279), rtol=1e-15)
-    # (mus I0 + mu2 I + mu_inf I^2)/(I0 + I), the form of design.md §1.1
-    np.testing.assert_allclose(an.mu_extended(I, **{k: BG[k] for k in ("mus", "mu2", "I0", "mu_inf")}),
+    # (mus I0 + mu2 I + mu_inf I^2)/(I0 + I), the form of Barker & Gray (JFM 2017)
+    np.testing.assert_allclose(an.mu_extended(I, **EXT),
                                (0.342 * 0.069 + 0.557 * I + 0.05 * I**2) / (0.069 + I), rtol=1e-13)
 
 
 def test_barker_gray_constants():
     I1N, A_minus = an.barker_gray_constants(**BG)
-    # values quoted in design.md §1.1 ...
+    # values derived from Barker & Gray's formulas ...
     assert I1N == pytest.approx(3.963e-3, abs=5e-7)
     assert A_minus == pytest.approx(1.564e4, abs=5.0)
     # ... and the precise values computed here (bisection to machine precision)
@@ -73,8 +75,7 @@ def test_barker_gray_constants():
     assert law.mu_1N == pytest.approx(0.3537, abs=5e-5)
     # I1N is a root of the criterion of the three-term law and mu is continuous there
     c = an.well_posedness_criterion(
-        I1N, lambda i: an.mu_extended(i, 0.342, 0.557, 0.069, 0.05),
-        lambda i: an.dmu_extended(i, 0.342, 0.557, 0.069, 0.05))
+        I1N, lambda i: an.mu_extended(i, **EXT), lambda i: an.dmu_extended(i, **EXT))
     assert abs(c) < 1e-13
     below = float(law.mu(I1N * (1 - 1e-12)))
     assert below == pytest.approx(law.mu_1N, rel=1e-11)
@@ -86,7 +87,7 @@ def test_barker_gray_law_branches_and_inverse():
     assert law.mu(0.0) == 0.0 and law.mu_static == 0.0
     I = np.array([1e-6, 1e-3, law.I1N, 0.1, 10.0])
     expected = np.where(I < law.I1N, np.sqrt(1.9 / np.log(law.A_minus / I)),
-                        an.mu_extended(I, 0.342, 0.557, 0.069, 0.05))
+                        an.mu_extended(I, **EXT))
     np.testing.assert_allclose(law.mu(I), expected, rtol=1e-14)
     mu = np.linspace(0.2, 1.5, 131)  # creeping branch, three-term branch, beyond mu2
     np.testing.assert_allclose(law.mu(law.inverse(mu)), mu, rtol=1e-13)
@@ -101,9 +102,9 @@ def test_barker_gray_law_branches_and_inverse():
 
 
 @pytest.mark.parametrize("law, low, high", [
-    (JOP_DESIGN, 0.019350091887371, 0.85226581486577),   # design.md: 0.0194 < I < 0.852
+    (JOP_DESIGN, 0.019350091887371, 0.85226581486577),   # 0.0194 < I < 0.852
     (JOP_2006, 0.019127995222828, 0.86337539598236),
-    (LAGREE, 0.013630622791894, 1.810110150647276),      # design.md: 0.0136 < I < 1.81
+    (LAGREE, 0.013630622791894, 1.810110150647276),      # 0.0136 < I < 1.81
 ])
 def test_well_posed_range_jop(law, low, high):
     lo, hi = an.well_posed_range(law.mu, law.dmu)
@@ -119,10 +120,10 @@ def test_design_rounded_ranges():
 
 
 def test_well_posed_range_barker_gray():
-    p = {k: BG[k] for k in ("mus", "mu2", "I0", "mu_inf")}
-    lo, hi = an.well_posed_range(lambda i: an.mu_extended(i, **p), lambda i: an.dmu_extended(i, **p))
+    lo, hi = an.well_posed_range(lambda i: an.mu_extended(i, **EXT),
+                                 lambda i: an.dmu_extended(i, **EXT))
     assert lo == pytest.approx(3.962813017307868e-3, rel=1e-11)
-    assert hi == pytest.approx(16.991874741816, rel=1e-11)  # design.md: 17.0
+    assert hi == pytest.approx(16.991874741816, rel=1e-11)  # 17.0
     # the regularised law is well posed from the bottom of the scan range up to 17.0
     law = an.BarkerGrayLaw(**BG)
     assert an.well_posed_intervals(law.mu, law.dmu) == [(an.I_SCAN_MIN, pytest.approx(hi, rel=1e-11))]
@@ -138,18 +139,20 @@ def test_bisect():
 
 
 def test_gerris_bagnold_surface_velocity():
-    """Gerris test 'bagnold' (design.md §1.2): u(h) = 2.0663 with g = h = 1, d = 0.04.
+    """Gerris test 'bagnold': u(h) = 2.0663 with g = h = 1, d = 0.04.
 
     Reproduced with rho_g = rho_s (phi = 1): Gerris uses one density for I and momentum.
     """
     I_theta = an.inertial_number_on_slope(0.43, GERRIS)
     assert I_theta == pytest.approx(0.3 * (math.tan(0.43) - 0.38) / (0.64 - math.tan(0.43)), rel=1e-14)
     assert I_theta == pytest.approx(0.13003881430430, rel=1e-12)
-    u_h = an.bagnold_surface_velocity(1.0, 0.43, 0.04, rho_s=1.0, phi=1.0, g=1.0, I_theta=I_theta)
+    u_h = an.bagnold_surface_velocity(1.0, theta=0.43, d=0.04, rho_s=1.0, phi=1.0, g=1.0,
+                                      I_theta=I_theta)
     assert u_h == pytest.approx(2.0663, abs=5e-5)
     assert u_h == pytest.approx(2.066310155133123, rel=1e-13)
     # phi = 0.6 would give sqrt(0.6) times less: not the Gerris convention
-    u_06 = an.bagnold_surface_velocity(1.0, 0.43, 0.04, 1.0, 0.6, 1.0, I_theta)
+    u_06 = an.bagnold_surface_velocity(1.0, theta=0.43, d=0.04, rho_s=1.0, phi=0.6, g=1.0,
+                                       I_theta=I_theta)
     assert u_06 == pytest.approx(2.066310155133123 * math.sqrt(0.6), rel=1e-13)
 
 
@@ -170,6 +173,8 @@ def test_inertial_number_general_callable_and_mu_inf():
 
 
 CASE = dict(h=0.01, theta=math.radians(25), d=5e-4, rho_s=2500.0, phi=0.6, g=9.81)
+#: CASE without the depth, for the functions of h
+SLOPE = {k: v for k, v in CASE.items() if k != "h"}
 
 
 def _case_I():
@@ -181,10 +186,8 @@ def test_bagnold_mean_is_three_fifths_of_surface():
     z = np.linspace(0, CASE["h"], 200001)
     u = an.bagnold_velocity(z, I_theta=I, **CASE)
     mean = np.trapezoid(u, z) / CASE["h"]
-    um = an.bagnold_mean_velocity(CASE["h"], CASE["theta"], CASE["d"], CASE["rho_s"], CASE["phi"],
-                                  CASE["g"], I)
-    us = an.bagnold_surface_velocity(CASE["h"], CASE["theta"], CASE["d"], CASE["rho_s"], CASE["phi"],
-                                     CASE["g"], I)
+    um = an.bagnold_mean_velocity(CASE["h"], I_theta=I, **SLOPE)
+    us = an.bagnold_surface_velocity(CASE["h"], I_theta=I, **SLOPE)
     assert um == pytest.approx(0.6 * us, rel=1e-15)
     assert mean == pytest.approx(um, rel=1e-8)
     assert u[0] == 0.0
@@ -195,18 +198,18 @@ def test_bagnold_stresses_and_inertial_number(rho_ambient):
     I = _case_I()
     h, th = CASE["h"], CASE["theta"]
     z = np.linspace(0, 0.9 * h, 7)
-    args = (CASE["rho_s"], CASE["phi"], CASE["g"], rho_ambient)
-    p = an.bagnold_pressure(z, h, th, *args)
-    tau = an.bagnold_shear_stress(z, h, th, *args)
+    args = dict(h=h, theta=th, rho_s=CASE["rho_s"], phi=CASE["phi"], g=CASE["g"],
+                rho_ambient=rho_ambient)
+    p = an.bagnold_pressure(z, **args)
+    tau = an.bagnold_shear_stress(z, **args)
     np.testing.assert_allclose(p, (0.6 * 2500 - rho_ambient) * 9.81 * math.cos(th) * (h - z), rtol=1e-14)
     np.testing.assert_allclose(tau / p, math.tan(th), rtol=1e-14)
     np.testing.assert_allclose(JOP_DESIGN.mu(I), math.tan(th), rtol=1e-14)
     # du/dz of the closed-form profile gives back the uniform I_theta
     u = lambda zz: an.bagnold_velocity(zz, I_theta=I, rho_ambient=rho_ambient, **CASE)
     dudz = fd(u, z[1:])
-    np.testing.assert_allclose(dudz, an.bagnold_shear_rate(z[1:], h, th, CASE["d"], CASE["rho_s"],
-                                                           CASE["phi"], CASE["g"], I, rho_ambient),
-                               rtol=1e-7)
+    rate = an.bagnold_shear_rate(z[1:], I_theta=I, rho_ambient=rho_ambient, **CASE)
+    np.testing.assert_allclose(dudz, rate, rtol=1e-7)
     np.testing.assert_allclose(an.inertial_number(dudz, p[1:], CASE["d"], CASE["rho_s"]), I, rtol=1e-7)
 
 
@@ -214,8 +217,8 @@ def test_bagnold_buoyancy_and_textbook_formula():
     I = _case_I()
     h, th = CASE["h"], CASE["theta"]
     textbook = (2 / 3) * I / CASE["d"] * math.sqrt(0.6 * 9.81 * math.cos(th)) * h**1.5
-    u0 = an.bagnold_surface_velocity(h, th, CASE["d"], 2500.0, 0.6, 9.81, I)
-    u_air = an.bagnold_surface_velocity(h, th, CASE["d"], 2500.0, 0.6, 9.81, I, rho_ambient=1.2)
+    u0 = an.bagnold_surface_velocity(h, I_theta=I, **SLOPE)
+    u_air = an.bagnold_surface_velocity(h, I_theta=I, rho_ambient=1.2, **SLOPE)
     assert u0 == pytest.approx(textbook, rel=1e-14)
     assert u_air / u0 == pytest.approx(math.sqrt((1500 - 1.2) / 1500), rel=1e-14)
     with pytest.raises(ValueError):
@@ -229,9 +232,10 @@ def test_bagnold_buoyancy_and_textbook_formula():
 
 def test_equivalent_I0_and_flow_rule():
     th = math.radians(25)
-    assert an.equivalent_I0(0.136, 1.0, 1.65, 0.6, th) == pytest.approx(0.279, abs=5e-4)
-    assert an.equivalent_I0(0.136, 1.0, 1.65, 0.6, th) == pytest.approx(0.2794354440480047, rel=1e-14)
-    assert an.equivalent_I0(0.136, 1.0, 1.65, 0.6, th, slope_normal=True) == pytest.approx(
+    beads = dict(beta=0.136, d=1.0, L=1.65, phi=0.6, theta=th)
+    assert an.equivalent_I0(**beads) == pytest.approx(0.279, abs=5e-4)
+    assert an.equivalent_I0(**beads) == pytest.approx(0.2794354440480047, rel=1e-14)
+    assert an.equivalent_I0(**beads, slope_normal=True) == pytest.approx(
         0.26602309852737815, rel=1e-14)
     t1, t2, d = math.radians(20.9), math.radians(32.76), 5e-4
     L = 1.65 * d
@@ -240,18 +244,21 @@ def test_equivalent_I0_and_flow_rule():
     assert an.hstop(th, t1, t2, L) / d == pytest.approx(3.4616131618303, rel=1e-12)  # at 25°
     h = np.array([0.005, 0.01, 0.02])
     for slope_normal in (False, True):
-        law = an.JopLaw(math.tan(t1), math.tan(t2), an.equivalent_I0(0.136, d, L, 0.6, th, slope_normal))
+        I0 = an.equivalent_I0(beta=0.136, d=d, L=L, phi=0.6, theta=th, slope_normal=slope_normal)
+        law = an.JopLaw(math.tan(t1), math.tan(t2), I0)
         I = an.inertial_number_on_slope(th, law)
-        fr = an.bagnold_froude(h, th, d, 2500.0, 0.6, 9.81, I, slope_normal=slope_normal)
-        np.testing.assert_allclose(fr, an.pouliquen_froude(h, th, t1, t2, L, 0.136), rtol=1e-13)
+        fr = an.bagnold_froude(h, theta=th, d=d, rho_s=2500.0, phi=0.6, g=9.81, I_theta=I,
+                               slope_normal=slope_normal)
+        np.testing.assert_allclose(
+            fr, an.pouliquen_froude(h, theta=th, theta1=t1, theta2=t2, L=L, beta=0.136), rtol=1e-13)
     with pytest.raises(ValueError):
         an.hstop(math.radians(20), t1, t2, L)
 
 
 def test_froude_conventions():
     th = math.radians(30)
-    assert an.froude_number(2.0, 0.01, 9.81) == pytest.approx(2 / math.sqrt(0.0981), rel=1e-15)
-    assert an.froude_number(2.0, 0.01, 9.81, th, slope_normal=True) == pytest.approx(
+    assert an.froude_number(2.0, h=0.01, g=9.81) == pytest.approx(2 / math.sqrt(0.0981), rel=1e-15)
+    assert an.froude_number(2.0, h=0.01, g=9.81, theta=th, slope_normal=True) == pytest.approx(
         2 / math.sqrt(0.0981 * math.cos(th)), rel=1e-15)
 
 
@@ -333,4 +340,34 @@ def test_ssh_surface_velocity_value():
 
 def test_ssh_rejects_unsteady_surface():
     with pytest.raises(ValueError):
-        an.ssh_velocity_profile(0.0, 0.01, math.radians(35), 0.3, JOP_2006, **GRAIN)
+        an.ssh_velocity_profile(0.0, W=0.01, theta=math.radians(35), muw=0.3, law=JOP_2006, **GRAIN)
+
+
+# ---------------------------------------------------------------- calling convention
+
+#: Functions whose main argument is more than one value (a function and its bracket, a
+#: law as mu and dmu); every other function has at most one positional parameter
+MAIN_ARGUMENTS = {"bisect": ("f", "a", "b"), "criterion_roots": ("mu", "dmu"),
+                  "well_posed_intervals": ("mu", "dmu"), "well_posed_range": ("mu", "dmu")}
+
+
+def _public_functions():
+    return [(name, f) for name, f in vars(an).items()
+            if inspect.isfunction(f) and f.__module__ == an.__name__ and not name.startswith("_")]
+
+
+@pytest.mark.parametrize("name, function", [
+    (name, f) for name, f in _public_functions() if len(inspect.signature(f).parameters) > 4])
+def test_many_parameters_are_keyword_only(name, function):
+    """A function of more than four parameters takes all but its main argument by keyword,
+    so that two of them (rho_s and phi, W and theta) cannot be swapped unnoticed."""
+    positional = tuple(p.name for p in inspect.signature(function).parameters.values()
+                       if p.kind is not inspect.Parameter.KEYWORD_ONLY)
+    assert len(positional) <= 1 or positional == MAIN_ARGUMENTS.get(name), positional
+
+
+def test_positional_physical_parameters_are_refused():
+    with pytest.raises(TypeError):
+        an.bagnold_velocity(0.0, 0.01, math.radians(25), 5e-4, 2500.0, 0.6, 9.81, 0.1)
+    with pytest.raises(TypeError):
+        an.coulomb_plug_acceleration(math.radians(25), 0.1, 0.05, 0.2, 2500.0, 0.6, 9.81)

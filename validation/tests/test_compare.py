@@ -10,7 +10,7 @@ import pytest
 from granular_validation.compare import max_relative_error, observed_order, relative_l2
 
 GERRIS_N = [8, 16, 32, 64]
-GERRIS_ERR = [3.6e-2, 1.2e-2, 3.3e-3, 8.7e-4]  # Gerris test "bagnold", design.md §1.2
+GERRIS_ERR = [3.6e-2, 1.2e-2, 3.3e-3, 8.7e-4]  # Gerris test "bagnold", Popinet's Gerris test suite
 
 
 def test_relative_l2_and_max():

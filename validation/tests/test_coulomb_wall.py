@@ -21,6 +21,8 @@ from conftest import TEST_CASES, copy_case, run, set_entry
 from granular_validation import analytic, foamio
 from granular_validation.caseinfo import read_case_settings
 
+pytestmark = pytest.mark.needs_build
+
 
 def _plug(tmp_path: Path, **settings: str) -> Path:
     case = copy_case(TEST_CASES / "coulombPlug", tmp_path / "coulombPlug")
@@ -40,8 +42,9 @@ def _mean_velocity(case: Path) -> tuple[np.ndarray, np.ndarray]:
 def _acceleration(case: Path) -> tuple[float, float]:
     s = read_case_settings(case)
     exact = analytic.coulomb_plug_acceleration(
-        math.radians(float(s["theta"])), float(s["H"]), float(s["W"]), float(s["muW"]),
-        float(s["rhoS"]), float(s["phi"]), float(s["g0"]), float(s["rhoAir"]))
+        theta=math.radians(float(s["theta"])), H=float(s["H"]), W=float(s["W"]),
+        muw=float(s["muW"]), rho_s=float(s["rhoS"]), phi=float(s["phi"]), g=float(s["g0"]),
+        rho_ambient=float(s["rhoAir"]))
     t, u = _mean_velocity(case)
     fit = t >= 0.1
     return float(np.polyfit(t[fit], u[fit, 0], 1)[0]), exact

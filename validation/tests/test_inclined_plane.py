@@ -8,6 +8,8 @@ import pytest
 from conftest import run
 from granular_validation import foamio, inclined_plane
 
+pytestmark = pytest.mark.needs_build
+
 COARSE = dict(nz=16, nzAir=4, endTime=6, writeInterval=6)
 
 

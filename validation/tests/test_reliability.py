@@ -12,6 +12,8 @@ import pytest
 from conftest import run, set_entry
 from granular_validation import foamio
 
+pytestmark = pytest.mark.needs_build
+
 #: Per tutorial: settings of a 6 s run written every second (the heap flow at its
 #: default mesh, nz 40, with its sidewallFriction fvOption)
 SETTINGS = {
@@ -84,8 +86,9 @@ def test_hydrostatic_first_step(tutorial) -> None:
     s = read_case_settings(case)
     theta, h, g = math.radians(float(s["theta"])), float(s["h"]), float(s["g0"])
     z_bed = 0.5 * h / 16
-    expected = float(analytic.bagnold_pressure(z_bed, h, theta, float(s["rhoS"]), float(s["phi"]),
-                                               g, float(s["rhoAir"])))
+    expected = float(analytic.bagnold_pressure(z_bed, h=h, theta=theta, rho_s=float(s["rhoS"]),
+                                               phi=float(s["phi"]), g=g,
+                                               rho_ambient=float(s["rhoAir"])))
     p_bed = float(foamio.read_internal_field(case / "0.0001" / "pGrain")[0])
     assert abs(p_bed - expected) < 1e-2 * expected, (p_bed, expected)
     u = _velocity(case, "0.0001")
@@ -96,7 +99,8 @@ def test_blow_up_writes_nothing(tutorial) -> None:
     """A run that blows up stops with a non-zero exit and writes nothing: the last good
     time stays on disk, finite, and no later time appears.
 
-    The inclined plane runs to 0.1 s, then continues with a slope force of 1e160 m/s2.
+    The inclined plane runs to 0.1 s, then continues with a momentum source of 1e160
+    N/m3 (OpenFOAM's vectorSemiImplicitSource: valid input that no physics survives).
     With OpenFOAM's floating-point trap (the default) the first overflow stops the run
     (sigFpe); without it (FOAM_SIGFPE=false) the NaN stops the linear solver's
     bookkeeping, or the solver's own check of U and p, before the write.
@@ -109,7 +113,11 @@ def test_blow_up_writes_nothing(tutorial) -> None:
     assert np.isfinite(good).all() and np.abs(good).max() > 0
 
     set_entry(case, "system/caseSettings", "endTime", "0.2")
-    set_entry(case, "constant/g", "value", "(1e160 0 -9.81)")
+    (case / "constant" / "fvOptions").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object fvOptions; }\n"
+        "blowUp\n{\n    type vectorSemiImplicitSource;\n    active true;\n"
+        "    selectionMode all;\n    volumeMode specific;\n"
+        "    injectionRateSuSp { U ((1e160 0 0) 0); }\n}\n")
     for trap in ("true", "false"):
         env = {**os.environ, "FOAM_SIGFPE": trap}
         proc = subprocess.run(["granularInterFoam"], cwd=case, capture_output=True, text=True,

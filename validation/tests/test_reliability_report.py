@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from granular_validation import reliability
+from granular_validation import mutation, reliability
 
 JUNIT = """<?xml version="1.0" encoding="utf-8"?>
 <testsuites name="pytest tests"><testsuite name="pytest" errors="1" failures="1" skipped="0"
@@ -115,7 +115,7 @@ def test_main_writes_the_report_and_fails_with_a_failed_test(
 
     monkeypatch.setattr(reliability, "run_tests", fake_run)
     out = tmp_path / "RELIABILITY.md"
-    assert reliability.main(["--no-tutorials", str(out)]) == 1
+    assert reliability.main(["--no-tutorials", "--no-mutations", str(out)]) == 1
     assert "| result | FAIL: 2 failed, pytest exit status 1 |" in out.read_text()
     assert "Allrun on its defaults" not in out.read_text()
 
@@ -144,8 +144,73 @@ def test_main_fails_when_a_tutorial_stops_early(tmp_path: Path,
     monkeypatch.setattr(reliability, "run_tests", fake_run)
     monkeypatch.setattr(reliability, "run_tutorials", fake_tutorials)
     out = tmp_path / "RELIABILITY.md"
-    assert reliability.main([str(out)]) == 1
+    assert reliability.main(["--no-mutations", str(out)]) == 1
     text = out.read_text()
     assert "Allrun on its defaults: 1 of 2 reached their endTime" in text
     assert "| stopped | 1 |" in text
     assert "| 2.2e-09 | -4.0e-18 | 1.2e-06 |" in text     # small numbers kept
+
+
+def _mutation_batch() -> mutation.Batch:
+    """Four runs, one of each outcome."""
+    def result(entry: str, value: str, outcome: mutation.Outcome, reason: str,
+               returncode: int | None, message: str) -> mutation.Result:
+        return mutation.Result("SSH", "system/caseSettings", entry, value, outcome, reason,
+                               returncode, 1.5, message)
+
+    return mutation.Batch(seed=7, jobs=2, wall_time=3.0, results=(
+        result("nz", "-1", "refused", "exit status 1, names nz", 1,
+               "Error: system/caseSettings: keyword 'nz' must be an integer"),
+        result("theta", "1e-300", "ran", "exit 0, fields finite", 0,
+               "latest time written: 0.0005"),
+        result("pMin", "1e-300", "crashed", "exit status 136", 136,
+               "#0  Foam::error::printStack(Foam::Ostream&) | #1  Foam::sigFpe::sigHandler(int)"),
+        result("nuAir", "banana", "unclear", "exit status 1, does not name nuAir", 1,
+               "FOAM FATAL IO ERROR: | Bad entry 'nu' in dictionary transportProperties.air")))
+
+
+def test_write_report_lists_the_crashed_and_unclear_mutations(
+        tmp_path: Path, results: list[reliability.CaseResult]) -> None:
+    out = reliability.write_report(tmp_path / "RELIABILITY.md", results, {"CPU": "Test"},
+                                   wall_time=1.0, returncode=0, mutations=_mutation_batch())
+    text = out.read_text()
+    assert ("**Seeded mutations of the tutorials: 4 runs (seed 7): 1 refused, 1 ran, "
+            "1 crashed, 1 unclear**") in text
+    assert "| SSH | 1 | 1 | 1 | 1 | 4 |" in text and "| all | 1 | 1 | 1 | 1 | 4 |" in text
+    assert "| system/caseSettings | 1 | 1 | 1 | 1 | 4 |" in text
+    assert "**Crashed and unclear mutation runs (2)**" in text
+    crashed = [line for line in text.splitlines() if line.startswith("| SSH | system/caseSettings | pMin")]
+    assert len(crashed) == 1 and "crashed" in crashed[0] and "sigFpe" in crashed[0]
+    assert "| SSH | system/caseSettings | nuAir | banana | unclear |" in text
+    assert "| SSH | system/caseSettings | nz |" not in text     # refused runs are not listed
+    assert "--runs 4 --seed 7 --jobs 2" in text
+
+
+def test_main_fails_when_a_mutation_crashes(tmp_path: Path,
+                                            monkeypatch: pytest.MonkeyPatch) -> None:
+    def fake_run(junit: Path) -> tuple[int, float]:
+        junit.write_text('<testsuites><testsuite><testcase classname="tests.test_steady" '
+                         'name="test_is_steady" time="0.1"/></testsuite></testsuites>')
+        return 0, 0.1
+
+    drawn: list[tuple[int, int]] = []
+
+    def fake_mutations(runs: int, seed: int) -> mutation.Batch:
+        drawn.append((runs, seed))
+        return _mutation_batch()
+
+    monkeypatch.setattr(reliability, "run_tests", fake_run)
+    monkeypatch.setattr(reliability, "run_mutations", fake_mutations)
+    out = tmp_path / "RELIABILITY.md"
+    assert reliability.main(["--no-tutorials", "--mutations", "4", "--seed", "7", str(out)]) == 1
+    assert drawn == [(4, 7)]
+    assert "1 crashed, 1 unclear" in out.read_text()
+    assert reliability.main(["--no-tutorials", str(out)]) == 1
+    assert drawn[-1] == (reliability.MUTATION_RUNS, mutation.DEFAULT_SEED)
+    assert reliability.MUTATION_RUNS >= 300
+
+
+def test_commit_without_git(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A machine without git (a fresh Debian) still gets a report: the commit is unknown."""
+    monkeypatch.setattr(reliability.shutil, "which", lambda name: None)
+    assert reliability.git_commit() == "unknown (git not installed)"

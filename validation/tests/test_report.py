@@ -31,3 +31,22 @@ def test_write_markdown_report(tmp_path):
     assert "**Errors**\n\n| N | error |" in text
     assert "![Convergence](fig/conv.png)" in text
     assert "## Notes\n\n- stress-free lid\n- rho_ambient = 1.2\n" in text
+
+
+def test_checks_pass_fail_and_exit_status(tmp_path, capsys):
+    from granular_validation.report import Check, checks_table, conclude
+
+    within = Check("L2(u)", 4e-3, 1e-2)
+    beyond = Check("hc error", -0.05, 0.03)       # |value| is compared: a negative error fails too
+    not_a_number = Check("L2(p)", float("nan"), 1.0)
+    condition = Check("steady", False)
+    assert within.passed and not beyond.passed and not not_a_number.passed
+    assert not condition.passed and Check("steady", True).passed
+
+    assert conclude([within, Check("steady", True)], tmp_path) == 0
+    assert conclude([within, beyond], tmp_path) == 1
+    out = capsys.readouterr()
+    assert "FAILED: hc error" in out.err and "passed: L2(u)" in out.out
+    table = pd.read_csv(tmp_path / "checks.csv")
+    assert list(table["passed"]) == ["yes", "NO"]
+    assert list(checks_table([]).columns) == ["criterion", "value", "tolerance", "passed"]

@@ -8,9 +8,13 @@ import pytest
 
 from conftest import TEST_CASES, copy_case, run, set_entry
 
+pytestmark = pytest.mark.needs_build
+
 # Each check of Test-granularRheology compares with a closed form to 1e-10
-# relative (or the stated tolerance of the Barker-Gray constants); 56 checks
-N_CHECKS = 55
+# relative (or the stated tolerance of the Barker-Gray constants), among them
+# the bounded inertial number of a vanishing pressure floor (pMin 0, as
+# OpenFOAM reads pMin 1e-300) for both friction laws
+N_CHECKS = 67
 
 
 @pytest.mark.parametrize("regularisation", ["cap", "ChauchatMedale"])

@@ -39,8 +39,9 @@ def test_flowing_depth_estimator_on_exact_profile(n: int) -> None:
     hc = analytic.ssh_flowing_depth(W, theta, law.mu_static, law.mu_static)
     H = 0.02
     y = H - (np.arange(n) + 0.5) * H / n
-    u = np.asarray(analytic.ssh_velocity_profile(y, W, theta, law.mu_static, law, 5e-4, 2450,
-                                                 0.6, 9.81, 1.0))
+    u = np.asarray(analytic.ssh_velocity_profile(
+        y, W=W, theta=theta, muw=law.mu_static, law=law, d=5e-4, rho_s=2450, phi=0.6, g=9.81,
+        rho_ambient=1.0))
     assert abs(ssh.flowing_depth(y, u) / hc - 1) < 3e-3
 
 

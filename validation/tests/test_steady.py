@@ -9,7 +9,7 @@ import pytest
 
 from granular_validation.steady import is_steady, time_to_steady
 
-TAU = 0.61  # e-folding time of a Bagnold layer from rest, design.md §5
+TAU = 0.61  # e-folding time of a Bagnold layer from rest (θ 25°, h 20 d)
 DT = 0.01
 
 

@@ -22,7 +22,7 @@ def test_tall_column_collapse(tutorial) -> None:
     0.6 s; run-out 7.7 against Lajeunesse's 1.9 a^(2/3) = 6.3.
     """
     w0, a = 0.01, 6
-    case = tutorial("columnCollapse", a=a, Lx=16 * w0, Lz=1.5 * a * w0, nx=80, nz=45,
+    case = tutorial("columnCollapse", a=a, boxLength=16, boxHeight=1.5, nx=80, nz=45,
                     maxCo=0.5, maxDeltaT=1e-3, endTime=0.6, writeInterval=0.6)
     proc = run(["granularInterFoam"], cwd=case)
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")

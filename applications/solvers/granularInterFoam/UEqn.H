@@ -8,7 +8,7 @@ surfaceScalarField muf
     "muf",
     [&]() -> tmp<surfaceScalarField>
     {
-        if (viscosityInterpolation == "face")
+        if (viscosityInterpolation == viscosityInterpolationType::face)
         {
             // The granular law on the faces, blended with the ambient
             // fluid's viscosity by the face phase fraction
@@ -21,7 +21,7 @@ surfaceScalarField muf
                *(rheology.etaFace() - muAmbientf)
               + muAmbientf;
         }
-        if (viscosityInterpolation == "harmonic")
+        if (viscosityInterpolation == viscosityInterpolationType::harmonic)
         {
             return 1.0/fvc::interpolate(1.0/mu);
         }

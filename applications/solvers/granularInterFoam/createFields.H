@@ -83,7 +83,7 @@ surfaceScalarField rhoPhi
 #include "readGravitationalAcceleration.H"
 #include "readhRef.H"
 
-Info<< "Reading granularProperties (optional)\n" << endl;
+Info<< "Reading granularProperties\n" << endl;
 IOdictionary granularProperties
 (
     IOobject
@@ -91,28 +91,20 @@ IOdictionary granularProperties
         "granularProperties",
         runTime.constant(),
         mesh,
-        IOobject::READ_IF_PRESENT,
+        IOobject::MUST_READ,
         IOobject::NO_WRITE
     )
 );
 
+// Solver controls of granularProperties, checked (see granularControls)
+const granularControls controls(granularProperties);
 
 // Split of g: gSlope drives the flow as a body force, the rest is
-// hydrostatic (in gh and p_rgh)
-dimensionedVector gSlope("gSlope", g.dimensions(), Zero);
-if (granularProperties.isDict("slopeDriving"))
+// hydrostatic (in gh and p_rgh); checked against the mesh's cyclic pairs
+const slopeDriving driving(controls, mesh, g);
+const dimensionedVector& gSlope = driving.gSlope();
+if (controls.hasSlopeDriving())
 {
-    const dictionary& slopeDict = granularProperties.subDict("slopeDriving");
-    vector dir(slopeDict.get<vector>("direction"));
-    if (mag(dir) < SMALL)
-    {
-        granularInput::fail
-        (
-            slopeDict, "direction", "slope direction must be a non-zero vector"
-        );
-    }
-    dir /= mag(dir);
-    gSlope.value() = (g.value() & dir)*dir;
     Info<< "Slope driving: body force (rho - rho2)*" << gSlope.value()
         << ", hydrostatic gravity " << (g.value() - gSlope.value()) << nl
         << endl;

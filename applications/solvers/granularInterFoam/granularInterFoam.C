@@ -79,16 +79,34 @@ Description
       stress the flow exerts on each wall from the solver's own wall flux
       (-mu_b snGrad(U), tangential), written with the fields and averageable
       with fieldAverage.
+    - Progress (runProgress): every progressInterval seconds of wall time a
+      line "Progress: t = 0.5 of 8 s (6.2 %), wall 1.2 s, about 17 s left";
+      etc/customRegexp plots it and the diagnostics above with PyFoam
+      (installed in the project's .venv, which is not on PATH):
+      \verbatim
+      $GRANULAR_PROJECT_DIR/.venv/bin/pyFoamPlotRunner.py --regexp-file=$GRANULAR_PROJECT_DIR/etc/customRegexp granularInterFoam
+      \endverbatim
+
+    - Start-up checks (granularInputChecks), before Time is constructed:
+      the entries of controlDict, fvSolution, transportProperties and g
+      that OpenFOAM reads without a range or looks up late (the names of
+      linear solvers, function objects, set writers), and granularProperties
+      (granularControls), each bad value a FatalIOError naming the file
+      and keyword; then, with the mesh, the slope driving against the
+      cyclic patch pairs (slopeDriving). granularCheckCase runs the same
+      checks without a mesh.
 
 Usage
-    Optional constant/granularProperties:
+    constant/granularProperties (mandatory; an unknown keyword is an error):
     \verbatim
     stressImplicitFactor  1;            // [1, 100]
     viscosityInterpolation face;        // or linear, harmonic
     hydrostaticInitialisation true;     // hydrostatic p_rgh if it is uniform
-    slopeDriving
+    progressInterval      5;            // [s] of wall time between progress
+                                        // lines, 0: every step
+    slopeDriving                        // layers periodic along the slope
     {
-        direction       (1 0 0);        // along-slope unit vector
+        direction       (1 0 0);        // along the cyclic separation
     }
     \endverbatim
 
@@ -113,6 +131,10 @@ Usage
 #include "wedgePolyPatch.H"
 #include "emptyPolyPatch.H"
 #include "granularInput.H"
+#include "granularInputChecks.H"
+#include "granularControls.H"
+#include "slopeDriving.H"
+#include "runProgress.H"
 #include "fluxReconstruction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -129,6 +151,14 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+
+    // Before Time reads controlDict: OpenFOAM aborts in its constructor on
+    // some bad entries (libs -1) without naming them. Every processor reads
+    // the case files: with the collated and masterUncollated file handlers
+    // an #include is read by the master for all of them, which a check on
+    // the master alone waited for without end.
+    granularInputChecks::checkCase(args.rootPath()/args.globalCaseName());
+
     #include "createTime.H"
     #include "createMesh.H"
     #include "createPimpleControl.H"
@@ -146,6 +176,8 @@ int main(int argc, char *argv[])
     #include "setInitialDeltaT.H"
 
     Info<< "\nStarting time loop\n" << endl;
+
+    runProgress progress(runTime, controls.progressInterval());
 
     while (runTime.run())
     {
@@ -179,6 +211,8 @@ int main(int argc, char *argv[])
         runTime.write();
 
         runTime.printExecutionTime(Info);
+
+        progress.update();
     }
 
     Info<< "End\n" << endl;

@@ -6,7 +6,7 @@
 // it is not balanced by a pressure.
 if
 (
-    granularProperties.getOrDefault<bool>("hydrostaticInitialisation", true)
+    controls.hydrostaticInitialisation()
  && gMax(p_rgh.primitiveField()) - gMin(p_rgh.primitiveField())
   <= SMALL*(1 + gMax(mag(p_rgh.primitiveField())))
 )

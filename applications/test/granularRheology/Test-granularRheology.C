@@ -18,8 +18,13 @@ Description
     eta and yielded of every cell and boundary face with the closed forms
     computed here from the coefficients, to a relative 1e-10. It also checks
     the Barker-Gray constants I1N and A-, the continuity of mu at I1N, the
-    well-posed range of the Jop et al. law and that read() takes new
-    coefficients.
+    well-posed range of the Jop et al. law, that read() takes new
+    coefficients, and that a vanishing pressure floor (pMin 0) bounds I at
+    IMax with finite mu and eta for both laws.
+
+    With -nanInput, only the checks that a NaN pressure or velocity (a flow
+    that blew up, with the floating-point traps off) gives NaN pGrain, I,
+    mu and eta and NaN maxima of the statistics, not bounded values.
 
     Prints one line "PASS <check>" or "FAIL <check>: <why>" per check and
     exits with the number of failures.
@@ -28,15 +33,18 @@ Usage
     \verbatim
     Test-granularRheology                # all checks
     Test-granularRheology -checkInput    # only read the dictionary
+    Test-granularRheology -nanInput      # only the NaN checks
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "unitConversion.H"
 #include "granularRheology.H"
 #include "BarkerGray.H"
 #include "JopPouliquen.H"
 #include "emptyFvPatchFields.H"
+#include "sigFpe.H"
 
 using namespace Foam;
 
@@ -105,12 +113,79 @@ void setShear(volVectorField& U, const scalar gammaDot)
     }
 }
 
+//- A NaN pressure or velocity (a flow that blew up, with the floating-point
+//  traps off, as they are here) is not bounded away: pGrain, I, mu and eta
+//  are NaN, for both laws, and so are the maxima of the statistics
+void checkNaN
+(
+    const dictionary& dict,
+    volVectorField& U,
+    volScalarField& p
+)
+{
+    sigFpe::unset();
+    const scalar nan = std::numeric_limits<scalar>::quiet_NaN();
+    const scalar p0 = 25;
+
+    const auto allNaN = [](const volScalarField& f)
+    {
+        for (const scalar v : f.primitiveField())
+        {
+            if (!std::isnan(v))
+            {
+                return false;
+            }
+        }
+        return true;
+    };
+
+    for (const word lawName : {"JopPouliquen", "BarkerGray"})
+    {
+        dictionary d2(dict);
+        d2.set("frictionLaw", lawName);
+        d2.set("muInf", 0.05);
+        d2.set("alpha", 1.9);
+        granularRheology r2(d2, U, word::null, 0);
+
+        for (const word what : {"p", "U"})
+        {
+            p == dimensionedScalar("p", dimPressure, what == "p" ? nan : p0);
+            setShear(U, 3.0);
+            if (what == "U")
+            {
+                U == dimensionedVector("U", dimVelocity, vector(nan, 0, 0));
+            }
+            r2.correct();
+
+            const word tag(lawName + " NaN " + what);
+            if (what == "p")
+            {
+                report(allNaN(r2.pGrain()), tag + " pGrain", "not NaN");
+            }
+            report(allNaN(r2.I()), tag + " I", "I " + name(r2.I()[0]));
+            report(allNaN(r2.muI()), tag + " mu", "mu " + name(r2.muI()[0]));
+            report(allNaN(r2.eta()), tag + " eta", "eta " + name(r2.eta()[0]));
+            report
+            (
+                std::isnan(r2.stats().maxI) && std::isnan(r2.stats().maxEta),
+                tag + " statistics",
+                "max I " + name(r2.stats().maxI)
+            );
+        }
+    }
+}
+
 } // End anonymous namespace
 
 
 int main(int argc, char *argv[])
 {
     argList::addBoolOption("checkInput", "only read the rheology dictionary");
+    argList::addBoolOption
+    (
+        "nanInput",
+        "only the checks of NaN pressures and velocities (traps off)"
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -157,6 +232,14 @@ int main(int argc, char *argv[])
     {
         Info<< "Input read" << endl;
         return 0;
+    }
+
+    if (args.found("nanInput"))
+    {
+        checkNaN(dict, U, p);
+        Info<< nl << (nFailed ? "FAILED " : "ALL PASSED ") << nFailed
+            << " failure(s)" << endl;
+        return nFailed;
     }
 
     // Closed forms from the coefficients as written
@@ -354,6 +437,47 @@ int main(int argc, char *argv[])
          && relErr(r2.law().mu(GREAT), 0.5) < 1e-6,
             "read() re-reads coefficients", "old coefficients kept"
         );
+    }
+
+    // 8. A vanishing pressure floor (pMin 0, as OpenFOAM reads 1e-300): I is
+    //    bounded by IMax without overflow (floating-point exceptions are
+    //    trapped), mu(I) and eta finite, eta 0 where the pressure is 0
+    for (const word lawName : {"JopPouliquen", "BarkerGray"})
+    {
+        dictionary d2(dict);
+        d2.set("pMin", 0.0);
+        d2.set("frictionLaw", lawName);
+        d2.set("muInf", 0.05);
+        d2.set("alpha", 1.9);
+        granularRheology r2(d2, U, word::null, 0);
+
+        for (const scalar pRaw : {0.0, 1e-290})
+        {
+            p == dimensionedScalar("p", dimPressure, pRaw);
+            setShear(U, 3.0);
+            r2.correct();
+
+            const scalar gR = rateR(3.0);
+            const scalar I =
+                pRaw > 0
+              ? min(gR*d/Foam::sqrt(pRaw/rhoS), granularRheology::IMax)
+              : granularRheology::IMax;
+            const scalar mu = r2.law().mu(I);
+            const scalar eta = min(mu*pRaw/gR, etaMax);
+
+            const word tag(lawName + " pMin 0 p=" + name(pRaw));
+            const scalar eI = maxRelErr(r2.I(), I);
+            const scalar eMu = maxRelErr(r2.muI(), mu);
+            const scalar eEta =
+                eta > 0 ? maxRelErr(r2.eta(), eta) : gMax(mag(r2.eta())());
+            report
+            (
+                eI < tol && std::isfinite(mu),
+                tag + " I bounded", "I " + name(r2.I()[0])
+            );
+            report(eMu < tol, tag + " mu", "rel. error " + name(eMu));
+            report(eEta < tol, tag + " eta", "error " + name(eEta));
+        }
     }
 
     Info<< nl << (nFailed ? "FAILED " : "ALL PASSED ") << nFailed

@@ -18,6 +18,10 @@ Description
     optional dimensions "[0 1 0 0 0 0 0]" that differ from the expected ones,
     trailing tokens, or a value outside the range.
 
+    checkKeywords() refuses the keywords a dictionary does not know, naming
+    the closest known one, so that a misspelt keyword is not silently
+    replaced by a default.
+
 Usage
     \verbatim
     const scalar d = granularInput::get
@@ -38,6 +42,7 @@ SourceFiles
 #include "dictionary.H"
 #include "dimensionSet.H"
 #include "scalar.H"
+#include "wordList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,6 +85,13 @@ public:
         return range(lo, loClosed, hi, hiClosed);
     }
 
+    //- The interval with its lower end raised to lo where lo is higher
+    //  (a bound given by another coefficient), its closedness kept
+    range raisedTo(const scalar lo) const
+    {
+        return range(lo > lo_ ? lo : lo_, loClosed_, hi_, hiClosed_);
+    }
+
     bool contains(const scalar x) const
     {
         return
@@ -115,12 +127,41 @@ scalar getOrDefault
     const scalar deflt
 );
 
-//- Stop with a FatalIOError naming the file, the keyword and the reason
+//- Stop with a FatalIOError naming the file, the keyword and the reason.
+//  Where the entry is written in its file as \c $var (or an \c #eval of
+//  such variables) that the file does not define but takes from an
+//  \c #include (system/caseSettings), the message names that file and var.
 void fail
 (
     const dictionary& dict,
     const word& key,
     const string& message
+);
+
+//- The note of fail() on the origin of the value of key in dict (empty
+//  unless it is written as variables of an included file)
+string originNote(const dictionary& dict, const word& key);
+
+//- The word of candidates closest to key (Levenshtein distance, the first
+//  one of equal distance), for "did you mean". Empty if no candidates.
+word closestWord(const word& key, const wordList& candidates);
+
+//- FatalIOError for the first top-level keyword of dict that is not in
+//  allowed (and not a FoamFile header or a #directive): names the file,
+//  the keyword, the closest allowed keyword ("did you mean ...?") and the
+//  allowed list
+void checkKeywords(const dictionary& dict, const wordList& allowed);
+
+//- As checkKeywords(dict, allowed), tolerating also the keywords of
+//  tolerated (those of the models of a family that are not selected).
+//  Returns the tolerated keywords present in dict, whose values the caller
+//  checks against their models' declarations (granularInputSelect.H,
+//  checkUnselected)
+wordList checkKeywords
+(
+    const dictionary& dict,
+    const wordList& allowed,
+    const wordList& tolerated
 );
 
 

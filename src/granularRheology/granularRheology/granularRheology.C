@@ -9,6 +9,7 @@ License
 
 #include "granularRheology.H"
 #include "granularInput.H"
+#include "granularInputSelect.H"
 #include "fvcGrad.H"
 #include "fvMesh.H"
 
@@ -18,6 +19,8 @@ namespace Foam
 {
     defineTypeNameAndDebug(granularRheology, 0);
 }
+
+constexpr Foam::scalar Foam::granularRheology::IMax;
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -57,19 +60,43 @@ void Foam::granularRheology::evaluate
 ) const
 {
     // Regularised rate, kept away from zero so that eta is defined (and
-    // capped) in static zones for every regularisation
+    // capped) in static zones for every regularisation. A NaN strain rate
+    // or pressure (a flow that blew up, with floating-point traps off) is
+    // kept NaN through I, mu and eta, so that it shows in the fields: each
+    // bound below is max() or min() for every other value, tested for NaN
+    // first (an ordered comparison with NaN would trap where traps are on).
     scalarField gammaDotR(gammaDot.size());
     regularisation_->strainRate(gammaDot, gammaDotR);
-    gammaDotR = max(gammaDotR, ROOTVSMALL);
+    forAll(gammaDotR, i)
+    {
+        if (!std::isnan(gammaDotR[i]) && !(gammaDotR[i] > ROOTVSMALL))
+        {
+            gammaDotR[i] = ROOTVSMALL;
+        }
+    }
 
-    I = gammaDotR*d_/sqrt(pGrain/rhoS_);
+    // Operation for operation the field algebra gammaDotR*d/sqrt(pGrain/rhoS)
+    // of before, so the values are unchanged; where the quotient would exceed
+    // IMax (a vanishing pressure floor: overflow or division by zero) it is
+    // not formed
+    forAll(I, i)
+    {
+        const scalar num = gammaDotR[i]*d_;
+        const scalar den = sqrt(pGrain[i]/rhoS_);
+        I[i] =
+            (std::isnan(num) || std::isnan(den) || num < IMax*den)
+          ? num/den
+          : IMax;
+    }
     frictionLaw_->mu(I, mu);
 
     const scalar mus = frictionLaw_->staticFriction();
     forAll(eta, i)
     {
-        eta[i] = min(mu[i]*pGrain[i]/gammaDotR[i], etaMax_);
-        yielded[i] = (eta[i]*gammaDot[i] >= mus*pGrain[i]) ? 1 : 0;
+        const scalar e = mu[i]*pGrain[i]/gammaDotR[i];
+        eta[i] = (std::isnan(e) || e < etaMax_) ? e : etaMax_;
+        yielded[i] =
+            (!std::isnan(e) && eta[i]*gammaDot[i] >= mus*pGrain[i]) ? 1 : 0;
     }
 }
 
@@ -105,18 +132,35 @@ void Foam::granularRheology::updateGrainPressure()
     const volScalarField& p = *pPtr;
     const volScalarField& gh = *ghPtr;
 
-    pGrain_.primitiveFieldRef() =
-        max(p.primitiveField() - rhoAmbient_*gh.primitiveField() - pAmbient_, pMin_);
+    // max(p - rhoAmbient gh - pAmbient, pMin), a NaN pressure kept NaN (see
+    // evaluate())
+    const auto floored = [this]
+    (
+        const scalarField& pf,
+        const scalarField& ghf,
+        scalarField& result
+    )
+    {
+        forAll(result, i)
+        {
+            const scalar pg = pf[i] - rhoAmbient_*ghf[i] - pAmbient_;
+            result[i] = (std::isnan(pg) || pg > pMin_) ? pg : pMin_;
+        }
+    };
+
+    floored
+    (
+        p.primitiveField(), gh.primitiveField(), pGrain_.primitiveFieldRef()
+    );
 
     auto& pGrainBf = pGrain_.boundaryFieldRef();
     forAll(pGrainBf, patchi)
     {
-        pGrainBf[patchi] = max
+        floored
         (
-            p.boundaryField()[patchi]
-          - rhoAmbient_*gh.boundaryField()[patchi]
-          - pAmbient_,
-            pMin_
+            p.boundaryField()[patchi],
+            gh.boundaryField()[patchi],
+            pGrainBf[patchi]
         );
     }
 }
@@ -133,7 +177,7 @@ void Foam::granularRheology::updateStatistics()
     const scalarField& eta = eta_.primitiveField();
     const scalarField& p = pGrain_.primitiveField();
 
-    label n = 0, nCap = 0, nPMin = 0, nYielded = 0;
+    label n = 0, nCap = 0, nPMin = 0, nYielded = 0, nNaN = 0;
     scalar maxI = 0, maxEta = 0;
 
     forAll(eta, celli)
@@ -143,6 +187,17 @@ void Foam::granularRheology::updateStatistics()
             continue;
         }
         ++n;
+        // A NaN (see evaluate()) makes the maxima NaN, as it is not
+        // compared: max() would drop it or not depending on the order
+        if
+        (
+            std::isnan(I_[celli]) || std::isnan(eta[celli])
+         || std::isnan(p[celli])
+        )
+        {
+            ++nNaN;
+            continue;
+        }
         if (eta[celli] >= etaMax_*(1 - SMALL)) ++nCap;
         if (p[celli] <= pMin_) ++nPMin;
         if (yielded_[celli] > 0.5) ++nYielded;
@@ -154,8 +209,13 @@ void Foam::granularRheology::updateStatistics()
     reduce(nCap, sumOp<label>());
     reduce(nPMin, sumOp<label>());
     reduce(nYielded, sumOp<label>());
+    reduce(nNaN, sumOp<label>());
     reduce(maxI, maxOp<scalar>());
     reduce(maxEta, maxOp<scalar>());
+    if (nNaN)
+    {
+        maxI = maxEta = std::numeric_limits<scalar>::quiet_NaN();
+    }
 
     const scalar norm = 1.0/max(n, 1);
     stats_.nCells = n;
@@ -212,12 +272,15 @@ Foam::granularRheology::granularRheology
     const dictionary& dict,
     const volVectorField& U,
     const word& alphaName,
-    const scalar rhoAmbient
+    const scalar rhoAmbient,
+    const wordList& ownerKeywords
 )
 :
     U_(U),
     alphaName_(alphaName),
     rhoAmbientDefault_(rhoAmbient),
+    ownerKeywords_(ownerKeywords),
+    unused_(),
     frictionLaw_(nullptr),
     regularisation_(nullptr),
     d_(0),
@@ -416,44 +479,81 @@ void Foam::granularRheology::correct(const volScalarField& pGrainUnclipped)
 }
 
 
+Foam::wordList Foam::granularRheology::keywords()
+{
+    return wordList
+    ({
+        "frictionLaw", "regularisation", "d", "rhoS", "phi", "pMin",
+        "etaMax", "rhoAmbient", "pAmbient", "p", "gh", "writeFields"
+    });
+}
+
+
 bool Foam::granularRheology::read(const dictionary& dict)
 {
     using namespace granularInput;
 
+    // The keywords first: a misspelt one is named as such, not as the
+    // missing keyword it was meant to be. A missing or unknown model name
+    // is left to the selection below.
+    const word lawType(writtenName<frictionLaw>(dict, "frictionLaw"));
+    const word regType(writtenName<regularisation>(dict, "regularisation"));
+    {
+        DynamicList<word> allowed(keywords());
+        allowed.append(ownerKeywords_);
+        DynamicList<word> tolerated;
+        familyKeywords<frictionLaw>(lawType, allowed, tolerated);
+        familyKeywords<regularisation>(regType, allowed, tolerated);
+
+        unused_ = checkKeywords(dict, allowed, tolerated);
+    }
+
     frictionLaw_ = frictionLaw::New(dict);
     regularisation_ = regularisation::New(dict);
 
-    d_ = get(dict, "d", dimLength, "grain diameter", range::positive());
+    // The keywords no selected model reads are values written for the
+    // other models: held to those models' ranges, not taken blindly. After
+    // the selection, which names a missing or unknown model first.
+    checkUnselected<frictionLaw>(dict, lawType, unused_);
+    checkUnselected<regularisation>(dict, regType, unused_);
+
+    d_ = get
+    (
+        dict, "d", dimLength, "grain diameter",
+        range::between(0, 1, false, true)
+    );
     rhoS_ = get
     (
         dict, "rhoS", dimDensity, "grain material density",
-        range::positive()
+        range::between(0, 1e5, false, true)
     );
     phi_ = get
     (
         dict, "phi", dimless, "solid volume fraction",
         range::between(0, 1, false, true)
     );
+    // 0 is allowed: OpenFOAM reads 1e-300 and below as 0, and I is bounded
+    // for a vanishing floor (IMax)
     pMin_ = get
     (
         dict, "pMin", dimPressure, "grain pressure floor",
-        range::nonNegative()
+        range::between(0, 1e6, true, true)
     );
     etaMax_ = get
     (
         dict, "etaMax", dimPressure*dimTime, "viscosity cap",
-        range::positive()
+        range::between(0, 1e12, false, true)
     );
     rhoAmbient_ = getOrDefault
     (
         dict, "rhoAmbient", dimDensity, "density of the ambient fluid",
-        range::nonNegative(), rhoAmbientDefault_
+        range::between(0, 1e5, true, true), rhoAmbientDefault_
     );
     pAmbient_ = getOrDefault
     (
         dict, "pAmbient", dimPressure,
         "ambient pressure at the reference height",
-        range::between(-GREAT, GREAT, true, true), 0
+        range::between(-1e9, 1e9, true, true), 0
     );
     pName_ = dict.getOrDefault<word>("p", "p");
     ghName_ = dict.getOrDefault<word>("gh", "gh");
@@ -491,7 +591,17 @@ void Foam::granularRheology::writeSummary(Ostream& os) const
         << "    limits          pMin " << pMin_ << " Pa, etaMax " << etaMax_
         << " Pa s" << nl
         << "    pGrain          max(" << pName_ << " - " << rhoAmbient_
-        << "*" << ghName_ << " - " << pAmbient_ << ", pMin)" << nl << endl;
+        << "*" << ghName_ << " - " << pAmbient_ << ", pMin)" << nl;
+    if (unused_.size())
+    {
+        os  << "    unused         ";
+        for (const word& key : unused_)
+        {
+            os  << ' ' << key;
+        }
+        os  << " (keywords of models not selected)" << nl;
+    }
+    os  << endl;
 }
 
 

@@ -16,7 +16,7 @@ Description
     \verbatim
         gammaDot  = sqrt(2) |symm(grad U)|      (= |du/dz| in simple shear)
         gammaDotR = regularisation(gammaDot)
-        I         = gammaDotR d/sqrt(pGrain/rhoS)
+        I         = min(gammaDotR d/sqrt(pGrain/rhoS), IMax)
         mu        = frictionLaw(I)
         eta       = min(mu pGrain/gammaDotR, etaMax)      [Pa s]
         nu        = eta/(phi rhoS)                        [m2/s]
@@ -39,6 +39,22 @@ Description
     inside the layer. pMin > 0 keeps I finite and eta > 0 as p -> 0.
     Until the solver's pressure exists (on construction), pGrain = pMin.
 
+    I is bounded at IMax = 1e100 so that mu(I) and eta stay finite whatever
+    pMin: OpenFOAM reads values up to 1e-300 as 0, so pMin = 1e-300 is a
+    floor of zero and pGrain may vanish (hence pMin 0 is accepted: it cannot
+    be told from 1e-300). Below the bound I is the plain quotient, so the
+    bound changes nothing where the pressure floor is not degenerate. A NaN
+    strain rate or pressure (a flow that blew up, with floating-point traps
+    off) is not bounded: pGrain, I, mu and eta are NaN there, and so are
+    the maxima of the statistics.
+
+    The dictionary may hold only the keywords of this class, of the selected
+    friction law and regularisation, and those of the other laws and
+    regularisations (the tutorials pass all of them through: they are listed
+    once on the log as unused, and their values must lie in the ranges their
+    own models give them); any other keyword is an error naming the closest
+    known one.
+
     The fields pGrain, gammaDot, I, muI, eta and yielded are registered and
     written with the solver's fields when writeFields is on (default).
 
@@ -55,17 +71,18 @@ Usage
 
         regularisation  cap;            // or ChauchatMedale (lambda)
 
-        d               5e-4;           // grain diameter [m], > 0
-        rhoS            2450;           // grain density [kg/m3], > 0
+        d               5e-4;           // grain diameter [m], (0, 1]
+        rhoS            2450;           // grain density [kg/m3], (0, 1e5]
         phi             0.6;            // solid fraction, (0, 1]
-        pMin            1e-3;           // pressure floor [Pa], >= 0
-        etaMax          50;             // viscosity cap [Pa s], > 0
+        pMin            1e-3;           // pressure floor [Pa], [0, 1e6]
+        etaMax          50;             // viscosity cap [Pa s], (0, 1e12]
 
         // Optional
         p               p;              // pressure field name
         gh              gh;             // gravity potential field name
-        pAmbient        0;              // [Pa]
-        rhoAmbient      1;              // [kg/m3], default: the other phase
+        pAmbient        0;              // [Pa], [-1e9, 1e9]
+        rhoAmbient      1;              // [kg/m3], [0, 1e5], default: the
+                                        // other phase
         writeFields     true;
     }
     \endverbatim
@@ -123,6 +140,12 @@ private:
 
         //- Density of the ambient fluid used if the dictionary has none
         scalar rhoAmbientDefault_;
+
+        //- Keywords of the dictionary that its owner reads
+        wordList ownerKeywords_;
+
+        //- Keywords of the dictionary that the selected models do not read
+        wordList unused_;
 
         autoPtr<frictionLaw> frictionLaw_;
         autoPtr<regularisation> regularisation_;
@@ -199,18 +222,28 @@ public:
     ClassName("granularRheology");
 
 
+    // Static Data
+
+        //- Bound of the inertial number, so that mu(I) and eta stay finite
+        //  where the pressure floor vanishes
+        static constexpr scalar IMax = 1e100;
+
+
     // Constructors
 
         //- Construct from the rheology dictionary and the velocity.
         //  alphaName: the granular phase fraction, for statistics;
         //  rhoAmbient: density of the ambient fluid unless the
-        //  dictionary gives rhoAmbient
+        //  dictionary gives rhoAmbient; ownerKeywords: keywords of the
+        //  dictionary read by its owner (a phase dictionary holding the
+        //  coefficients), allowed beside the rheology's
         granularRheology
         (
             const dictionary& dict,
             const volVectorField& U,
             const word& alphaName,
-            const scalar rhoAmbient
+            const scalar rhoAmbient,
+            const wordList& ownerKeywords = wordList()
         );
 
         //- No copy construct
@@ -225,6 +258,10 @@ public:
 
 
     // Member Functions
+
+        //- The keywords this class reads (without those of the models)
+        static wordList keywords();
+
 
         // Access
 
@@ -282,6 +319,9 @@ public:
             tmp<scalarField> nu(const label patchi) const;
 
             const statistics& stats() const { return stats_; }
+
+            //- The keywords of the dictionary no selected model reads
+            const wordList& unusedKeywords() const { return unused_; }
 
 
         // Evaluation

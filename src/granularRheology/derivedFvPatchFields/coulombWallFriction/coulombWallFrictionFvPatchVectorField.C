@@ -13,6 +13,19 @@ License
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+const Foam::dictionary&
+Foam::coulombWallFrictionFvPatchVectorField::checkedDict
+(
+    const dictionary& dict
+)
+{
+    // The keywords of this condition, and those fvPatchField reads of
+    // every patch field
+    granularInput::checkKeywords(dict, keywords());
+    return dict;
+}
+
+
 const Foam::fvPatchScalarField&
 Foam::coulombWallFrictionFvPatchVectorField::lookupPatchField
 (
@@ -70,8 +83,9 @@ coulombWallFrictionFvPatchVectorField
     (
         granularInput::get
         (
-            dict, "muW", dimless, "Coulomb friction coefficient of the wall",
-            granularInput::range::nonNegative()
+            checkedDict(dict), "muW", dimless,
+            "Coulomb friction coefficient of the wall",
+            granularInput::range::between(0, 10, true, true)
         )
     ),
     pGrainName_(dict.getOrDefault<word>("pGrain", "pGrain")),
@@ -79,6 +93,17 @@ coulombWallFrictionFvPatchVectorField
     alphaName_(dict.getOrDefault<word>("alpha", "alpha.grains"))
 {
     refValue() = Zero;
+
+    // What fvPatchField reads of every patch field (partialSlip's dictionary
+    // constructor, which would read them, needs valueFraction)
+    dict.readIfPresent("patchType", patchType(), keyType::LITERAL);
+    #if (OPENFOAM >= 2012)
+    bool implicit = false;
+    if (dict.readIfPresent("useImplicit", implicit, keyType::LITERAL))
+    {
+        useImplicit(implicit);
+    }
+    #endif
 
     // A restart continues with the written slip fraction; a new run starts
     // stuck, until the flow overcomes the friction
@@ -149,6 +174,19 @@ coulombWallFrictionFvPatchVectorField
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::coulombWallFrictionFvPatchVectorField::keywords()
+{
+    return wordList
+    ({
+        "type", "patchType",
+        #if (OPENFOAM >= 2012)
+        "useImplicit",
+        #endif
+        "value", "muW", "pGrain", "mu", "alpha", "valueFraction"
+    });
+}
+
 
 void Foam::coulombWallFrictionFvPatchVectorField::updateCoeffs()
 {

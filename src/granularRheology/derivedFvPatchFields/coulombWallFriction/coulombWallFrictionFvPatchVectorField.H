@@ -54,13 +54,21 @@ Usage
     sideWalls
     {
         type            coulombWallFriction;
-        muW             0.3;            // wall friction coefficient, >= 0
+        muW             0.3;            // wall friction coefficient, [0, 10]
         pGrain          pGrain;         // optional, default pGrain
         mu              mu;             // optional, default mu
         alpha           alpha.grains;   // optional, default alpha.grains
         value           uniform (0 0 0);
     }
     \endverbatim
+    Also accepted: the keywords OpenFOAM's fvPatchField reads of every
+    patch field, type, value, patchType (kept, and written back) and, from
+    ESI v2012, useImplicit; and valueFraction, the slip fraction f that
+    this condition writes with the fields: a restart reads its own output
+    (refusing the entry would stop every restart) and its first wall value
+    is that of the written fraction, before the first evaluation sets f
+    afresh; without it a run starts stuck, f = 1. Any other keyword is an
+    error naming the closest known one.
 
 See also
     Foam::fv::sidewallFriction, its quasi-2D counterpart
@@ -113,6 +121,9 @@ class coulombWallFrictionFvPatchVectorField
             const word& fieldName
         ) const;
 
+        //- dict, once its keywords are checked
+        static const dictionary& checkedDict(const dictionary& dict);
+
 
 public:
 
@@ -159,7 +170,7 @@ public:
             const DimensionedField<vector, volMesh>&
         );
 
-        virtual tmp<fvPatchVectorField> clone() const
+        virtual tmp<fvPatchVectorField> clone() const override
         {
             return tmp<fvPatchVectorField>
             (
@@ -170,7 +181,7 @@ public:
         virtual tmp<fvPatchVectorField> clone
         (
             const DimensionedField<vector, volMesh>& iF
-        ) const
+        ) const override
         {
             return tmp<fvPatchVectorField>
             (
@@ -181,12 +192,16 @@ public:
 
     // Member Functions
 
+        //- The keywords of the entry of a patch: this condition's and the
+        //  generic ones of every patch field (type, patchType, value)
+        static wordList keywords();
+
         scalar muW() const { return muW_; }
 
         //- Set the slip fraction from the latest velocity and pressure
-        virtual void updateCoeffs();
+        virtual void updateCoeffs() override;
 
-        virtual void write(Ostream&) const;
+        virtual void write(Ostream&) const override;
 };
 
 

@@ -9,6 +9,7 @@ License
 
 #include "BarkerGray.H"
 #include "granularInput.H"
+#include "granularInputSelect.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -19,6 +20,9 @@ namespace frictionLaws
 {
     defineTypeNameAndDebug(BarkerGray, 0);
     addToRunTimeSelectionTable(frictionLaw, BarkerGray, dictionary);
+
+    static const granularInput::addCoefficients<frictionLaw, BarkerGray>
+        addBarkerGrayCoefficients;
 }
 }
 
@@ -58,33 +62,58 @@ Foam::scalar Foam::frictionLaws::BarkerGray::dmudI(const scalar I) const
 }
 
 
+const Foam::granularInput::coefficientList&
+Foam::frictionLaws::BarkerGray::coefficients()
+{
+    using granularInput::range;
+    static const granularInput::coefficientList list
+    ({
+        {
+            "mus", dimless, "static friction coefficient",
+            range::between(0, 10, false, true)
+        },
+        {
+            "mu2", dimless, "dynamic friction coefficient",
+            range::between(0, 10, false, true), "mus"
+        },
+        {
+            "I0", dimless, "inertial number scale",
+            range::between(0, 100, false, true)
+        },
+        {
+            "muInf", dimless, "high-I friction slope",
+            range::between(0, 10, true, true)
+        },
+        {
+            "alpha", dimless,
+            "low-I regularisation exponent (well posed below 2)",
+            range::between(0, 2)
+        }
+    });
+    return list;
+}
+
+
 void Foam::frictionLaws::BarkerGray::read(const dictionary& dict)
 {
-    using namespace granularInput;
+    const granularInput::coefficientList& declared = coefficients();
+
+    // Beside the keyword the shared dictionary is checked by its reader;
+    // a sub-dictionary of the law's own holds its coefficients only
+    if (dict.isDict(typeName + "Coeffs"))
+    {
+        granularInput::checkKeywords
+        (
+            dict.subDict(typeName + "Coeffs"), declared.names()
+        );
+    }
     const dictionary& coeffs = dict.optionalSubDict(typeName + "Coeffs");
 
-    mus_ = get
-    (
-        coeffs, "mus", dimless, "static friction coefficient",
-        range::positive()
-    );
-    mu2_ = get
-    (
-        coeffs, "mu2", dimless, "dynamic friction coefficient",
-        range::between(mus_, GREAT, false, true)
-    );
-    I0_ = get(coeffs, "I0", dimless, "inertial number scale", range::positive());
-    muInf_ = get
-    (
-        coeffs, "muInf", dimless, "high-I friction slope",
-        range::nonNegative()
-    );
-    alpha_ = get
-    (
-        coeffs, "alpha", dimless,
-        "low-I regularisation exponent (well posed below 2)",
-        range::between(0, 2)
-    );
+    mus_ = declared.get(coeffs, "mus");
+    mu2_ = declared.get(coeffs, "mu2");
+    I0_ = declared.get(coeffs, "I0");
+    muInf_ = declared.get(coeffs, "muInf");
+    alpha_ = declared.get(coeffs, "alpha");
 
     // The constants of the low-I branch, once: they depend on the
     // coefficients only

@@ -35,10 +35,10 @@ Description
 Usage
     \verbatim
     frictionLaw     BarkerGray;
-    mus             0.342;
-    mu2             0.557;
-    I0              0.069;
-    muInf           0.05;       // >= 0, slope of mu at large I
+    mus             0.342;      // (0, 10]
+    mu2             0.557;      // (mus, 10]
+    I0              0.069;      // (0, 100]
+    muInf           0.05;       // [0, 10], slope of mu at large I
     alpha           1.9;        // (0, 2)
     \endverbatim
 
@@ -118,18 +118,24 @@ public:
 
     // Member Functions
 
-        virtual scalar mu(const scalar I) const
+        //- The coefficients: keyword, meaning, dimensions and range, as
+        //  read() reads them and the reader of the shared dictionary checks
+        //  them when another model is selected
+        static const granularInput::coefficientList& coefficients();
+
+        //- mu(I); NaN for a NaN I (a flow that blew up shows as such)
+        virtual scalar mu(const scalar I) const override
         {
-            if (I >= I1N_)
+            if (std::isnan(I) || I >= I1N_)
             {
                 return muUpper(I);
             }
             return I > 0 ? sqrt(alpha_/log(Aminus_/I)) : 0;
         }
 
-        virtual scalar dmudI(const scalar I) const;
+        virtual scalar dmudI(const scalar I) const override;
 
-        virtual scalar staticFriction() const
+        virtual scalar staticFriction() const override
         {
             return mus_;
         }
@@ -152,9 +158,9 @@ public:
             return Aminus_;
         }
 
-        virtual void read(const dictionary& dict);
+        virtual void read(const dictionary& dict) override;
 
-        virtual void write(Ostream& os) const;
+        virtual void write(Ostream& os) const override;
 };
 
 

@@ -9,6 +9,7 @@ License
 
 #include "JopPouliquen.H"
 #include "granularInput.H"
+#include "granularInputSelect.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -19,6 +20,9 @@ namespace frictionLaws
 {
     defineTypeNameAndDebug(JopPouliquen, 0);
     addToRunTimeSelectionTable(frictionLaw, JopPouliquen, dictionary);
+
+    static const granularInput::addCoefficients<frictionLaw, JopPouliquen>
+        addJopPouliquenCoefficients;
 }
 }
 
@@ -52,22 +56,47 @@ void Foam::frictionLaws::JopPouliquen::mu
 }
 
 
+const Foam::granularInput::coefficientList&
+Foam::frictionLaws::JopPouliquen::coefficients()
+{
+    using granularInput::range;
+    static const granularInput::coefficientList list
+    ({
+        {
+            "mus", dimless, "static friction coefficient",
+            range::between(0, 10, false, true)
+        },
+        {
+            "mu2", dimless, "limiting friction coefficient at large I",
+            range::between(0, 10, false, true), "mus"
+        },
+        {
+            "I0", dimless, "inertial number scale",
+            range::between(0, 100, false, true)
+        }
+    });
+    return list;
+}
+
+
 void Foam::frictionLaws::JopPouliquen::read(const dictionary& dict)
 {
-    using namespace granularInput;
+    const granularInput::coefficientList& declared = coefficients();
+
+    // Beside the keyword the shared dictionary is checked by its reader;
+    // a sub-dictionary of the law's own holds its coefficients only
+    if (dict.isDict(typeName + "Coeffs"))
+    {
+        granularInput::checkKeywords
+        (
+            dict.subDict(typeName + "Coeffs"), declared.names()
+        );
+    }
     const dictionary& coeffs = dict.optionalSubDict(typeName + "Coeffs");
 
-    mus_ = get
-    (
-        coeffs, "mus", dimless, "static friction coefficient",
-        range::positive()
-    );
-    mu2_ = get
-    (
-        coeffs, "mu2", dimless, "limiting friction coefficient at large I",
-        range::between(mus_, GREAT, false, true)
-    );
-    I0_ = get(coeffs, "I0", dimless, "inertial number scale", range::positive());
+    mus_ = declared.get(coeffs, "mus");
+    mu2_ = declared.get(coeffs, "mu2");
+    I0_ = declared.get(coeffs, "I0");
 }
 
 

@@ -20,9 +20,9 @@ Description
 Usage
     \verbatim
     frictionLaw     JopPouliquen;
-    mus             0.382;      // tan(20.9 deg), glass beads
-    mu2             0.643;      // tan(32.76 deg), > mus
-    I0              0.279;      // > 0
+    mus             0.382;      // tan(20.9 deg), glass beads, (0, 10]
+    mu2             0.643;      // tan(32.76 deg), (mus, 10]
+    I0              0.279;      // (0, 100]
     \endverbatim
 
 SourceFiles
@@ -74,26 +74,35 @@ public:
 
     // Member Functions
 
-        virtual scalar mu(const scalar I) const
+        //- The coefficients: keyword, meaning, dimensions and range, as
+        //  read() reads them and the reader of the shared dictionary checks
+        //  them when another model is selected
+        static const granularInput::coefficientList& coefficients();
+
+        virtual scalar mu(const scalar I) const override
         {
             return mus_ + (mu2_ - mus_)*I/(I0_ + I);
         }
 
-        virtual scalar dmudI(const scalar I) const
+        virtual scalar dmudI(const scalar I) const override
         {
             return (mu2_ - mus_)*I0_/sqr(I0_ + I);
         }
 
-        virtual scalar staticFriction() const
+        virtual scalar staticFriction() const override
         {
             return mus_;
         }
 
-        virtual void mu(const scalarField& I, scalarField& result) const;
+        virtual void mu
+        (
+            const scalarField& I,
+            scalarField& result
+        ) const override;
 
-        virtual void read(const dictionary& dict);
+        virtual void read(const dictionary& dict) override;
 
-        virtual void write(Ostream& os) const;
+        virtual void write(Ostream& os) const override;
 };
 
 

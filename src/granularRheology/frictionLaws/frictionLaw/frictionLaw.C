@@ -30,6 +30,16 @@ Foam::autoPtr<Foam::frictionLaw> Foam::frictionLaw::New
 }
 
 
+Foam::HashTable<Foam::granularInput::coefficientList>&
+Foam::frictionLaw::coefficientsTable()
+{
+    // Constructed on first use: the laws register from their own static
+    // initialisers, in any order
+    static HashTable<granularInput::coefficientList> table;
+    return table;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::frictionLaw::mu(const scalarField& I, scalarField& result) const

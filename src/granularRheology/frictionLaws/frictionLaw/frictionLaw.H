@@ -22,9 +22,14 @@ Description
     (C < 0: well posed) and the interval of I on which it holds.
 
     A law owns its coefficients: it reads and checks them in read(), where it
-    also computes once whatever derived constants it needs. Adding a law is
-    one new class pair derived from this one, registered with
-    addToRunTimeSelectionTable, plus one line in Make/files.
+    also computes once whatever derived constants it needs. It declares
+    them, keyword, meaning, dimensions and range, once in a static
+    coefficients() (a granularInput::coefficientList) that its read() reads
+    them with, so that the reader of the shared rheology dictionary refuses
+    any other keyword and holds the keywords of a law not selected to their
+    law's ranges. Adding a law is one new class pair derived from this one,
+    registered with addToRunTimeSelectionTable and
+    granularInput::addCoefficients, plus one line in Make/files.
 
 Usage
     The law is selected in the rheology dictionary, its coefficients sit
@@ -47,6 +52,8 @@ SourceFiles
 #include "dictionary.H"
 #include "scalarField.H"
 #include "Pair.H"
+#include "HashTable.H"
+#include "coefficientList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 #include "typeInfo.H"
@@ -110,6 +117,11 @@ public:
 
         //- Select the law named by the keyword 'frictionLaw' of dict
         static autoPtr<frictionLaw> New(const dictionary& dict);
+
+        //- The coefficients of every law, by law name (each law registers
+        //  its coefficients() with granularInput::addCoefficients)
+        static HashTable<granularInput::coefficientList>&
+            coefficientsTable();
 
 
     //- Destructor

@@ -26,23 +26,50 @@ namespace fv
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::wordList Foam::fv::sidewallFriction::keywords()
+{
+    return wordList({"W", "muW", "uSlip", "fields", "alpha", "pGrain"});
+}
+
+
+void Foam::fv::sidewallFriction::checkKeywords(const dictionary& dict) const
+{
+    // What fv::option reads of its dictionary, and the coefficients
+    // dictionary; the coefficients may also sit beside them
+    wordList allowed({"type", "active", "log", "libs", typeName + "Coeffs"});
+
+    if (dict.isDict(typeName + "Coeffs"))
+    {
+        granularInput::checkKeywords
+        (
+            dict.subDict(typeName + "Coeffs"), keywords()
+        );
+    }
+    else
+    {
+        allowed.append(keywords());
+    }
+    granularInput::checkKeywords(dict, allowed);
+}
+
+
 void Foam::fv::sidewallFriction::readCoeffs()
 {
     W_ = granularInput::get
     (
         coeffs_, "W", dimLength, "distance between the side walls",
-        granularInput::range::positive()
+        granularInput::range::between(0, 1e3, false, true)
     );
     muW_ = granularInput::get
     (
         coeffs_, "muW", dimless, "Coulomb friction coefficient of the walls",
-        granularInput::range::nonNegative()
+        granularInput::range::between(0, 10, true, true)
     );
     uSlip_ = granularInput::getOrDefault
     (
         coeffs_, "uSlip", dimVelocity,
         "regularisation velocity of the wall friction",
-        granularInput::range::positive(), 1e-5
+        granularInput::range::between(0, 1, false, true), 1e-5
     );
     alphaName_ = coeffs_.getOrDefault<word>("alpha", "alpha.grains");
     pGrainName_ = coeffs_.getOrDefault<word>("pGrain", "pGrain");
@@ -98,6 +125,7 @@ Foam::fv::sidewallFriction::sidewallFriction
     muW_(0),
     uSlip_(0)
 {
+    checkKeywords(dict);
     readCoeffs();
 
     // The fields must exist now, not only at the first time step
@@ -161,6 +189,7 @@ bool Foam::fv::sidewallFriction::read(const dictionary& dict)
 {
     if (option::read(dict))
     {
+        checkKeywords(dict);
         readCoeffs();
         return true;
     }

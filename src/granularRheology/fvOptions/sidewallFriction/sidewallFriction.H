@@ -45,15 +45,19 @@ Usage
         active          yes;
         sidewallFrictionCoeffs
         {
-            W           0.02;           // distance between the walls [m], > 0
-            muW         0.3;            // wall friction coefficient, >= 0
-            uSlip       1e-5;           // regularisation velocity [m/s], > 0
+            W           0.02;           // distance between the walls [m],
+                                        // (0, 1e3]
+            muW         0.3;            // wall friction coefficient, [0, 10]
+            uSlip       1e-5;           // regularisation velocity [m/s],
+                                        // (0, 1]
             fields      (U);            // optional, default (U)
             alpha       alpha.grains;   // optional, default alpha.grains
             pGrain      pGrain;         // optional, default pGrain
         }
     }
     \endverbatim
+    Any other keyword, in the coefficients or beside type and active, is an
+    error naming the closest known one.
 
 SourceFiles
     sidewallFriction.C
@@ -101,6 +105,10 @@ class sidewallFriction
 
     // Private Member Functions
 
+        //- Refuse the keywords of the option's dictionary (and of its
+        //  coefficients) that neither fv::option nor this class reads
+        void checkKeywords(const dictionary& dict) const;
+
         //- Read and check the coefficients
         void readCoeffs();
 
@@ -141,6 +149,10 @@ public:
 
     // Member Functions
 
+        //- The keywords of the coefficients
+        static wordList keywords();
+
+
         // Access
 
             scalar W() const { return W_; }
@@ -162,7 +174,7 @@ public:
             (
                 fvMatrix<vector>& eqn,
                 const label fieldi
-            );
+            ) override;
 
             //- Momentum equation with density (interFoam-type solvers)
             virtual void addSup
@@ -170,13 +182,13 @@ public:
                 const volScalarField& rho,
                 fvMatrix<vector>& eqn,
                 const label fieldi
-            );
+            ) override;
 
 
         // IO
 
             //- Re-read the coefficients (runTimeModifiable)
-            virtual bool read(const dictionary& dict);
+            virtual bool read(const dictionary& dict) override;
 };
 
 

@@ -10,6 +10,7 @@ License
 #include "ChauchatMedale.H"
 #include "granularInput.H"
 #include "dimensionSets.H"
+#include "granularInputSelect.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -20,6 +21,9 @@ namespace regularisations
 {
     defineTypeNameAndDebug(ChauchatMedale, 0);
     addToRunTimeSelectionTable(regularisation, ChauchatMedale, dictionary);
+
+    static const granularInput::addCoefficients<regularisation, ChauchatMedale>
+        addChauchatMedaleCoefficients;
 }
 }
 
@@ -47,13 +51,35 @@ void Foam::regularisations::ChauchatMedale::strainRate
 }
 
 
+const Foam::granularInput::coefficientList&
+Foam::regularisations::ChauchatMedale::coefficients()
+{
+    static const granularInput::coefficientList list
+    ({
+        {
+            "lambda", dimless/dimTime, "regularisation strain rate",
+            granularInput::range::between(0, 1e6, false, true)
+        }
+    });
+    return list;
+}
+
+
 void Foam::regularisations::ChauchatMedale::read(const dictionary& dict)
 {
-    lambda_ = granularInput::get
+    // Beside the keyword the shared dictionary is checked by its reader;
+    // a sub-dictionary of its own holds its coefficients only
+    if (dict.isDict(typeName + "Coeffs"))
+    {
+        granularInput::checkKeywords
+        (
+            dict.subDict(typeName + "Coeffs"), coefficients().names()
+        );
+    }
+
+    lambda_ = coefficients().get
     (
-        dict.optionalSubDict(typeName + "Coeffs"),
-        "lambda", dimless/dimTime, "regularisation strain rate",
-        granularInput::range::positive()
+        dict.optionalSubDict(typeName + "Coeffs"), "lambda"
     );
 }
 

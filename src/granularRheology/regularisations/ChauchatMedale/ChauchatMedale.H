@@ -21,7 +21,7 @@ Description
 Usage
     \verbatim
     regularisation  ChauchatMedale;
-    lambda          1e-6;       // [1/s], > 0
+    lambda          1e-6;       // [1/s], (0, 1e6]
     \endverbatim
 
 SourceFiles
@@ -71,7 +71,12 @@ public:
 
     // Member Functions
 
-        virtual scalar strainRate(const scalar gammaDot) const
+        //- The coefficients: keyword, meaning, dimensions and range, as
+        //  read() reads them and the reader of the shared dictionary checks
+        //  them when another model is selected
+        static const granularInput::coefficientList& coefficients();
+
+        virtual scalar strainRate(const scalar gammaDot) const override
         {
             return sqrt(sqr(gammaDot) + sqr(lambda_));
         }
@@ -80,11 +85,11 @@ public:
         (
             const scalarField& gammaDot,
             scalarField& result
-        ) const;
+        ) const override;
 
-        virtual void read(const dictionary& dict);
+        virtual void read(const dictionary& dict) override;
 
-        virtual void write(Ostream& os) const;
+        virtual void write(Ostream& os) const override;
 };
 
 

@@ -8,6 +8,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cap.H"
+#include "granularInput.H"
+#include "granularInputSelect.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -18,19 +20,45 @@ namespace regularisations
 {
     defineTypeNameAndDebug(cap, 0);
     addToRunTimeSelectionTable(regularisation, cap, dictionary);
+
+    static const granularInput::addCoefficients<regularisation, cap>
+        addcapCoefficients;
 }
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::regularisations::cap::cap(const dictionary&)
+Foam::regularisations::cap::cap(const dictionary& dict)
 :
     regularisation()
-{}
+{
+    read(dict);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::granularInput::coefficientList&
+Foam::regularisations::cap::coefficients()
+{
+    static const granularInput::coefficientList none;
+    return none;
+}
+
+
+void Foam::regularisations::cap::read(const dictionary& dict)
+{
+    // No coefficients: a sub-dictionary of its own must be empty
+    if (dict.isDict(typeName + "Coeffs"))
+    {
+        granularInput::checkKeywords
+        (
+            dict.subDict(typeName + "Coeffs"), coefficients().names()
+        );
+    }
+}
+
 
 void Foam::regularisations::cap::write(Ostream& os) const
 {

@@ -62,7 +62,12 @@ public:
 
     // Member Functions
 
-        virtual scalar strainRate(const scalar gammaDot) const
+        //- The coefficients: keyword, meaning, dimensions and range, as
+        //  read() reads them and the reader of the shared dictionary checks
+        //  them when another model is selected
+        static const granularInput::coefficientList& coefficients();
+
+        virtual scalar strainRate(const scalar gammaDot) const override
         {
             return gammaDot;
         }
@@ -71,15 +76,14 @@ public:
         (
             const scalarField& gammaDot,
             scalarField& result
-        ) const
+        ) const override
         {
             result = gammaDot;
         }
 
-        virtual void read(const dictionary&)
-        {}
+        virtual void read(const dictionary& dict) override;
 
-        virtual void write(Ostream& os) const;
+        virtual void write(Ostream& os) const override;
 };
 
 

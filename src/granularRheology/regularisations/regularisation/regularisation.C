@@ -30,6 +30,16 @@ Foam::autoPtr<Foam::regularisation> Foam::regularisation::New
 }
 
 
+Foam::HashTable<Foam::granularInput::coefficientList>&
+Foam::regularisation::coefficientsTable()
+{
+    // Constructed on first use: the regularisations register from their own
+    // static initialisers, in any order
+    static HashTable<granularInput::coefficientList> table;
+    return table;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::regularisation::strainRate

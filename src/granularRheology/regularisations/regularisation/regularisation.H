@@ -19,8 +19,14 @@ Description
     regularisation, granularRheology then caps eta at etaMax and floors the
     pressure at pMin.
 
-    Adding a regularisation is one new class pair derived from this one,
-    registered with addToRunTimeSelectionTable, plus one line in Make/files.
+    A regularisation declares its coefficients, keyword, meaning,
+    dimensions and range, once in a static coefficients() (a
+    granularInput::coefficientList) that its read() reads them with, so that
+    the reader of the shared rheology dictionary refuses any other keyword
+    and holds the keywords of a regularisation not selected to their own
+    ranges. Adding a regularisation is one new class pair derived from this
+    one, registered with addToRunTimeSelectionTable and
+    granularInput::addCoefficients, plus one line in Make/files.
 
 Usage
     \verbatim
@@ -39,6 +45,8 @@ SourceFiles
 #include "dictionary.H"
 #include "scalarField.H"
 #include "autoPtr.H"
+#include "HashTable.H"
+#include "coefficientList.H"
 #include "runTimeSelectionTables.H"
 #include "typeInfo.H"
 
@@ -86,6 +94,11 @@ public:
 
         //- Select the regularisation named by the keyword 'regularisation'
         static autoPtr<regularisation> New(const dictionary& dict);
+
+        //- The coefficients of every regularisation, by name (each
+        //  registers its coefficients() with granularInput::addCoefficients)
+        static HashTable<granularInput::coefficientList>&
+            coefficientsTable();
 
 
     //- Destructor

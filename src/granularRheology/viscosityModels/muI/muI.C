@@ -34,6 +34,30 @@ const Foam::dictionary& Foam::viscosityModels::muI::coeffs
 }
 
 
+Foam::wordList Foam::viscosityModels::muI::phaseKeywords
+(
+    const dictionary& viscosityProperties
+)
+{
+    // What the two-phase mixture reads of a phase dictionary
+    const wordList phase({"transportModel", "rho"});
+
+    if (viscosityProperties.isDict(typeName + "Coeffs"))
+    {
+        // The coefficients in their sub-dictionary: nothing else beside
+        granularInput::checkKeywords
+        (
+            viscosityProperties,
+            wordList({"transportModel", "rho", typeName + "Coeffs"})
+        );
+        return wordList();
+    }
+
+    // The coefficients in the phase dictionary: the rheology allows these
+    return phase;
+}
+
+
 Foam::scalar Foam::viscosityModels::muI::otherPhaseDensity
 (
     const dictionary& viscosityProperties
@@ -55,7 +79,8 @@ Foam::scalar Foam::viscosityModels::muI::otherPhaseDensity
             return granularInput::get
             (
                 transport.subDict(other), "rho", dimDensity,
-                "density of the ambient phase", granularInput::range::positive()
+                "density of the ambient phase",
+                granularInput::range::between(0, 1e5, false, true)
             );
         }
     }
@@ -77,7 +102,7 @@ void Foam::viscosityModels::muI::checkDensity
     (
         viscosityProperties, "rho", dimDensity,
         "bulk density of the granular phase",
-        granularInput::range::positive()
+        granularInput::range::between(0, 1e5, false, true)
     );
     const scalar bulk = rheology_.bulkDensity();
 
@@ -111,7 +136,8 @@ Foam::viscosityModels::muI::muI
         coeffs(viscosityProperties),
         U,
         IOobject::groupName("alpha", viscosityProperties.dictName()),
-        otherPhaseDensity(viscosityProperties)
+        otherPhaseDensity(viscosityProperties),
+        phaseKeywords(viscosityProperties)
     )
 {
     checkDensity(viscosityProperties);
@@ -123,6 +149,7 @@ Foam::viscosityModels::muI::muI
 bool Foam::viscosityModels::muI::read(const dictionary& viscosityProperties)
 {
     viscosityModel::read(viscosityProperties);
+    phaseKeywords(viscosityProperties);
     rheology_.read(coeffs(viscosityProperties));
     checkDensity(viscosityProperties);
     return true;

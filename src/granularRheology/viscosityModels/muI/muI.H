@@ -14,7 +14,8 @@ Description
     granularRheology with the same input.
 
     The kinematic viscosity is eta/(phi rhoS); the phase's 'rho' must equal
-    phi rhoS (checked to 1e-6). The density of the ambient fluid, subtracted
+    phi rhoS (checked to 1e-6). Beside muICoeffs the phase dictionary may
+    hold only transportModel and rho. The density of the ambient fluid, subtracted
     with its hydrostatic pressure from p (see granularRheology), is taken
     from the other phase of transportProperties unless rhoAmbient is given.
 
@@ -89,6 +90,11 @@ class muI
         //- The coefficient dictionary: muICoeffs, or the phase dictionary
         static const dictionary& coeffs(const dictionary& viscosityProperties);
 
+        //- Check the phase dictionary's keywords where the coefficients
+        //  have their sub-dictionary; otherwise the keywords of the phase
+        //  dictionary the rheology must allow beside its own
+        static wordList phaseKeywords(const dictionary& viscosityProperties);
+
         //- Density of the other phase of transportProperties, 0 if none
         static scalar otherPhaseDensity(const dictionary& viscosityProperties);
 
@@ -124,22 +130,22 @@ public:
             return rheology_;
         }
 
-        virtual tmp<volScalarField> nu() const
+        virtual tmp<volScalarField> nu() const override
         {
             return rheology_.nu();
         }
 
-        virtual tmp<scalarField> nu(const label patchi) const
+        virtual tmp<scalarField> nu(const label patchi) const override
         {
             return rheology_.nu(patchi);
         }
 
-        virtual void correct()
+        virtual void correct() override
         {
             rheology_.correct();
         }
 
-        virtual bool read(const dictionary& viscosityProperties);
+        virtual bool read(const dictionary& viscosityProperties) override;
 };
 
 

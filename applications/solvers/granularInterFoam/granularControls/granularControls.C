@@ -1,0 +1,139 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+\*---------------------------------------------------------------------------*/
+
+#include "granularControls.H"
+#include "granularInput.H"
+#include "granularInputChecks.H"
+#include "dimensionSets.H"
+
+// * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::granularControls::viscosityInterpolationType>
+Foam::granularControls::viscosityInterpolationNames
+({
+    { viscosityInterpolationType::face, "face" },
+    { viscosityInterpolationType::linear, "linear" },
+    { viscosityInterpolationType::harmonic, "harmonic" },
+});
+
+
+const Foam::wordList Foam::granularControls::keywords
+({
+    "stressImplicitFactor",
+    "viscosityInterpolation",
+    "hydrostaticInitialisation",
+    "progressInterval",
+    "slopeDriving"
+});
+
+
+const Foam::wordList Foam::granularControls::slopeDrivingKeywords
+({
+    "direction"
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::granularControls::granularControls(const dictionary& dict)
+:
+    dict_(dict),
+    stressImplicitFactor_(1),
+    viscosityInterpolation_(viscosityInterpolationType::face),
+    hydrostaticInitialisation_(true),
+    progressInterval_(5),
+    slopeDriving_(false),
+    slopeDirection_(Zero)
+{
+    granularInput::checkKeywords(dict, keywords);
+
+    stressImplicitFactor_ = granularInput::getOrDefault
+    (
+        dict, "stressImplicitFactor", dimless,
+        "implicit share of the viscous stress",
+        granularInput::range::between(1, 100, true, true),
+        1
+    );
+
+    viscosityInterpolation_ = granularInputChecks::getEnumOrDefault
+    (
+        dict, "viscosityInterpolation",
+        "face viscosity of the viscous stress",
+        viscosityInterpolationNames,
+        viscosityInterpolationType::face
+    );
+
+    hydrostaticInitialisation_ = granularInputChecks::getSwitchOrDefault
+    (
+        dict, "hydrostaticInitialisation",
+        "hydrostatic p_rgh when the initial one is uniform", true
+    );
+
+    progressInterval_ = granularInput::getOrDefault
+    (
+        dict, "progressInterval", dimTime,
+        "wall-clock time between progress lines, 0 for every time step",
+        granularInput::range::between(0, 1e6, true, true),
+        5
+    );
+
+    const entry* slope = dict.findEntry("slopeDriving", keyType::LITERAL);
+
+    if (slope)
+    {
+        if (!slope->isDict())
+        {
+            granularInput::fail
+            (
+                dict, "slopeDriving",
+                "keyword 'slopeDriving' must be a sub-dictionary:"
+                " slopeDriving { direction (1 0 0); }"
+            );
+        }
+
+        const dictionary& slopeDict = slope->dict();
+        granularInput::checkKeywords(slopeDict, slopeDrivingKeywords);
+
+        vector dir
+        (
+            granularInputChecks::getVector
+            (
+                slopeDict, "direction", "along-slope direction"
+            )
+        );
+
+        // Scaled by its largest component first: mag() of a vector with
+        // components near the overflow limit would overflow
+        const scalar largest = cmptMax(cmptMag(dir));
+        if (!(largest > 0))
+        {
+            granularInput::fail
+            (
+                slopeDict, "direction",
+                "keyword 'direction' (along-slope direction) must be a"
+                " non-zero vector, e.g. (1 0 0)"
+            );
+        }
+        dir /= largest;
+
+        slopeDriving_ = true;
+        slopeDirection_ = dir/mag(dir);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::dictionary& Foam::granularControls::slopeDrivingDict() const
+{
+    return slopeDriving_ ? dict_.subDict("slopeDriving") : dictionary::null;
+}
+
+
+// ************************************************************************* //

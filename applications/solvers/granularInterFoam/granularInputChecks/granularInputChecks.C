@@ -1,0 +1,892 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+\*---------------------------------------------------------------------------*/
+
+#include "granularInputChecks.H"
+#include "granularControls.H"
+#include "granularInput.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+#include "OStringStream.H"
+#include "Switch.H"
+#include "token.H"
+#include "dimensionSets.H"
+#include "Time.H"
+#include "IOstreamOption.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The token as text, for "got ..."
+static string tokenText(const token& tok)
+{
+    OStringStream os;
+    os << tok;
+    return os.str();
+}
+
+
+//- A vector as text, "(x y z)"
+static string text(const vector& v)
+{
+    OStringStream os;
+    os << v;
+    return os.str();
+}
+
+
+//- "[lo, hi]"
+static string closedRange(const scalar lo, const scalar hi)
+{
+    return granularInput::range::between(lo, hi, true, true).str();
+}
+
+
+//- The choices as text, separated by commas, on lines of at most 79
+//  characters indented by 8 after the first (of prefixSize characters)
+static string choiceList(const wordList& choices, std::size_t prefixSize)
+{
+    const std::size_t indent = 8;
+    string text;
+    std::size_t lineSize = prefixSize;
+    forAll(choices, i)
+    {
+        const std::string item
+        (
+            choices[i] + (i + 1 < choices.size() ? "," : "")
+        );
+        if (i && lineSize + 1 + item.size() > 79)
+        {
+            text += "\n" + std::string(indent, ' ');
+            lineSize = indent;
+        }
+        else if (i)
+        {
+            text += " ";
+            ++lineSize;
+        }
+        text += item;
+        lineSize += item.size();
+    }
+    return text;
+}
+
+
+//- What an entry holds, for "got ...": its tokens, "nothing", "a
+//  sub-dictionary" or "no entry"
+static string entryText(const entry* eptr)
+{
+    if (!eptr)
+    {
+        return "no entry";
+    }
+    if (eptr->isDict())
+    {
+        return "a sub-dictionary";
+    }
+    const ITstream& is = eptr->stream();
+    if (is.empty())
+    {
+        return "nothing";
+    }
+    OStringStream os;
+    forAll(is, i)
+    {
+        os << (i ? " " : "") << is[i];
+    }
+    return os.str();
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::token& Foam::granularInputChecks::singleToken
+(
+    const dictionary& dict,
+    const word& key,
+    const string& expected
+)
+{
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+
+    if (!eptr)
+    {
+        granularInput::fail
+        (
+            dict, key, "keyword '" + key + "' " + expected + " is missing"
+        );
+    }
+    if (eptr->isDict())
+    {
+        granularInput::fail
+        (
+            dict, key,
+            "keyword '" + key + "' " + expected + ", found a sub-dictionary"
+        );
+    }
+
+    const ITstream& is = eptr->stream();
+
+    if (is.size() != 1)
+    {
+        granularInput::fail
+        (
+            dict, key,
+            "keyword '" + key + "' " + expected + ", found "
+          + Foam::name(is.size()) + " tokens"
+        );
+    }
+
+    return is[0];
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::granularInputChecks::getLabel
+(
+    const dictionary& dict,
+    const word& key,
+    const string& meaning,
+    const label lo,
+    const label hi
+)
+{
+    const string expected
+    (
+        "(" + meaning + ") must be an integer in " + closedRange(lo, hi)
+    );
+
+    const token& tok = singleToken(dict, key, expected);
+
+    if (!tok.isLabel() || tok.labelToken() < lo || tok.labelToken() > hi)
+    {
+        granularInput::fail
+        (
+            dict, key,
+            "keyword '" + key + "' " + expected + ", got " + tokenText(tok)
+        );
+    }
+
+    return tok.labelToken();
+}
+
+
+Foam::label Foam::granularInputChecks::getLabelOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const string& meaning,
+    const label lo,
+    const label hi,
+    const label deflt
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return deflt;
+    }
+    return getLabel(dict, key, meaning, lo, hi);
+}
+
+
+bool Foam::granularInputChecks::getSwitchOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const string& meaning,
+    const bool deflt
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return deflt;
+    }
+
+    const string expected
+    (
+        "(" + meaning + ") must be a switch: true/false, yes/no or on/off"
+    );
+
+    const token& tok = singleToken(dict, key, expected);
+
+    if (tok.isLabel() && (tok.labelToken() == 0 || tok.labelToken() == 1))
+    {
+        return tok.labelToken() == 1;
+    }
+
+    if (tok.isWord())
+    {
+        #if (OPENFOAM >= 2012)
+        const Switch sw(Switch::find(tok.wordToken()));
+        const bool good = sw.good();
+        #else
+        const Switch sw(tok.wordToken(), true);
+        const bool good = sw.valid();
+        #endif
+
+        if (good)
+        {
+            return bool(sw);
+        }
+    }
+
+    granularInput::fail
+    (
+        dict, key,
+        "keyword '" + key + "' " + expected + ", got " + tokenText(tok)
+    );
+
+    return deflt;
+}
+
+
+Foam::vector Foam::granularInputChecks::getVector
+(
+    const dictionary& dict,
+    const word& key,
+    const string& meaning
+)
+{
+    const string expected
+    (
+        "(" + meaning + ") must be a vector (x y z) of finite numbers"
+    );
+
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+
+    if (!eptr || eptr->isDict())
+    {
+        granularInput::fail
+        (
+            dict, key,
+            "keyword '" + key + "' " + expected
+          + (eptr ? ", found a sub-dictionary" : " and is missing")
+        );
+    }
+
+    const ITstream& is = eptr->stream();
+
+    const auto isPunct = [](const token& t, const token::punctuationToken p)
+    {
+        return t.isPunctuation() && t.pToken() == p;
+    };
+
+    bool ok =
+        is.size() == 5
+     && isPunct(is[0], token::BEGIN_LIST)
+     && isPunct(is[4], token::END_LIST);
+
+    vector v(Zero);
+    for (direction i = 0; ok && i < vector::nComponents; ++i)
+    {
+        const token& t = is[i + 1];
+        ok = t.isNumber() && std::isfinite(t.number());
+        if (ok)
+        {
+            v[i] = t.number();
+        }
+    }
+
+    if (!ok)
+    {
+        OStringStream got;
+        for (const token& t : is)
+        {
+            got << ' ' << t;
+        }
+        granularInput::fail
+        (
+            dict, key,
+            "keyword '" + key + "' " + expected + ", got" + got.str()
+        );
+    }
+
+    return v;
+}
+
+
+Foam::word Foam::granularInputChecks::getChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const string& meaning,
+    const wordList& choices
+)
+{
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+
+    if
+    (
+        eptr
+     && !eptr->isDict()
+     && eptr->stream().size() == 1
+     && eptr->stream()[0].isWord()
+     && choices.found(eptr->stream()[0].wordToken())
+    )
+    {
+        return eptr->stream()[0].wordToken();
+    }
+
+    // A short list on the line, a long one (solvers, function objects)
+    // below it
+    const string head("keyword '" + key + "' (" + meaning + ") must be one of");
+    const string got(", got " + entryText(eptr));
+    const string inlined(" " + choiceList(choices, 0));
+
+    granularInput::fail
+    (
+        dict, key,
+        inlined.size() <= 50
+      ? head + inlined + got
+      : head + " the names below" + got + ":\n        "
+      + choiceList(choices, 8)
+    );
+
+    return word::null;
+}
+
+
+Foam::word Foam::granularInputChecks::getChoiceOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const string& meaning,
+    const wordList& choices,
+    const word& deflt
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return deflt;
+    }
+    return getChoice(dict, key, meaning, choices);
+}
+
+
+Foam::fileNameList Foam::granularInputChecks::libraryNames
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    // OpenFOAM resizes a list of names by the first number it finds: a
+    // negative one aborts without naming the keyword
+    const entry* libs = dict.findEntry(key, keyType::LITERAL);
+    if (!libs)
+    {
+        return fileNameList();
+    }
+
+    bool ok = !libs->isDict();
+    fileNameList names;
+    if (ok)
+    {
+        const ITstream& is = libs->stream();
+        ok =
+            is.size() >= 2
+         && is[0].isPunctuation()
+         && is[0].pToken() == token::BEGIN_LIST
+         && is[is.size() - 1].isPunctuation()
+         && is[is.size() - 1].pToken() == token::END_LIST;
+
+        for (label i = 1; ok && i < is.size() - 1; ++i)
+        {
+            ok = is[i].isWord() || is[i].isString();
+            if (ok)
+            {
+                names.append
+                (
+                    fileName
+                    (
+                        is[i].isWord() ? is[i].wordToken() : is[i].stringToken()
+                    )
+                );
+            }
+        }
+    }
+    if (!ok)
+    {
+        granularInput::fail
+        (
+            dict, key,
+            "keyword '" + key + "' (the libraries to load) must be a list of"
+            " library names, e.g. " + key + " (\"libgranularRheology.so\");"
+        );
+    }
+
+    return names;
+}
+
+
+Foam::dictionary Foam::granularInputChecks::readCaseFile
+(
+    const fileName& caseDir,
+    const fileName& local
+)
+{
+    const fileName file(caseDir/local);
+
+    if (!isFile(file))
+    {
+        FatalIOErrorInFunction(file)
+            << "Cannot find the case file " << file << nl
+            << "    granularInterFoam reads " << local << " (see the"
+            << " tutorials in tutorials/granularInterFoam for an example)"
+            << nl << exit(FatalIOError);
+    }
+
+    IFstream is(file);
+    return dictionary(is);
+}
+
+
+void Foam::granularInputChecks::checkControlDict(const dictionary& dict)
+{
+    // A time step below 1e-9 s would take more steps than a run can make,
+    // and 0 divides by zero in Time::adjustDeltaT
+    const granularInput::range step(1e-9, true, 1e3, true);
+
+    granularInput::get(dict, "deltaT", dimTime, "initial time step", step);
+    granularInput::getOrDefault
+    (
+        dict, "maxDeltaT", dimTime, "largest time step", step, 1
+    );
+
+    const granularInput::range courant(0, false, 2, true);
+    granularInput::getOrDefault
+    (
+        dict, "maxCo", dimless, "largest Courant number", courant, 1
+    );
+    granularInput::get
+    (
+        dict, "maxAlphaCo", dimless,
+        "largest Courant number of the interface", courant
+    );
+
+    // Time reads endTime only with stopAt endTime, where it is mandatory;
+    // without stopAt an absent endTime is 0
+    const granularInput::range endTimes(0, false, 1e6, true);
+    if (dict.found("stopAt", keyType::LITERAL))
+    {
+        if
+        (
+            getChoice
+            (
+                dict, "stopAt", "when the run stops",
+                Time::stopAtControlNames.toc()
+            ) == "endTime"
+        )
+        {
+            granularInput::get
+            (
+                dict, "endTime", dimTime, "end time of the run", endTimes
+            );
+        }
+    }
+    else
+    {
+        granularInput::getOrDefault
+        (
+            dict, "endTime", dimTime, "end time of the run", endTimes, 0
+        );
+    }
+
+    // writeInterval counts time steps with writeControl timeStep (Time
+    // reads a scalar and writes every label(writeInterval) steps, at least
+    // one), seconds with the other controls. Time reads the older keyword
+    // writeFrequency where writeInterval is absent.
+    const bool everySteps =
+        getChoiceOrDefault
+        (
+            dict, "writeControl", "what writeInterval counts",
+            Time::writeControlNames.toc(), "timeStep"
+        ) == "timeStep";
+
+    const word intervalKey
+    (
+        !dict.found("writeInterval", keyType::LITERAL)
+     && dict.found("writeFrequency", keyType::LITERAL)
+      ? "writeFrequency"
+      : "writeInterval"
+    );
+
+    if (everySteps)
+    {
+        granularInput::get
+        (
+            dict, intervalKey, dimless,
+            "time steps between writes, its integer part counted",
+            granularInput::range(1, true, 1e6, true)
+        );
+    }
+    else
+    {
+        granularInput::get
+        (
+            dict, intervalKey, dimTime, "time between writes",
+            granularInput::range(0, false, 1e6, true)
+        );
+    }
+
+    getLabelOrDefault
+    (
+        dict, "writePrecision", "significant digits of the fields", 1, 30, 6
+    );
+    getLabelOrDefault
+    (
+        dict, "timePrecision", "significant digits of the time names",
+        1, 30, 6
+    );
+    getLabelOrDefault
+    (
+        dict, "purgeWrite", "number of time folders kept (0: all)",
+        0, 1000000, 0
+    );
+    getSwitchOrDefault
+    (
+        dict, "adjustTimeStep", "time step from the Courant limits", false
+    );
+    getSwitchOrDefault
+    (
+        dict, "runTimeModifiable", "re-read dictionaries when changed", true
+    );
+
+    // Loaded now, so that the names of the run-time selections below (and
+    // those of fvSolution) are checked against the tables Time will have
+    loadLibraries(dict, "libs");
+
+    // The word options of Time: an unknown startFrom or stopAt (checked
+    // above) stops Time with a message naming no keyword, an unknown
+    // timeFormat, writeFormat or writeCompression is replaced by a default
+    // with only a warning
+    getChoiceOrDefault
+    (
+        dict, "startFrom", "time the run starts from",
+        wordList({"firstTime", "startTime", "latestTime"}), "latestTime"
+    );
+    getChoiceOrDefault
+    (
+        dict, "timeFormat", "format of the time folder names",
+        wordList({"general", "fixed", "scientific"}), "general"
+    );
+    getChoiceOrDefault
+    (
+        dict, "writeFormat", "format of the written fields",
+        IOstreamOption::formatNames.toc(), "ascii"
+    );
+    getSwitchOrDefault
+    (
+        dict, "writeCompression", "compress the written fields", false
+    );
+
+    checkFunctions(dict);
+}
+
+
+void Foam::granularInputChecks::checkFvSolution
+(
+    const dictionary& fvSolution,
+    const word& alphaName
+)
+{
+    const dictionary& pimple = fvSolution.subOrEmptyDict("PIMPLE");
+
+    getLabelOrDefault
+    (
+        pimple, "nOuterCorrectors", "outer correctors per time step",
+        1, 1000, 1
+    );
+    getLabelOrDefault
+    (
+        pimple, "nCorrectors", "pressure correctors per outer corrector",
+        1, 1000, 1
+    );
+    getLabelOrDefault
+    (
+        pimple, "nNonOrthogonalCorrectors",
+        "non-orthogonal correctors per pressure corrector", 0, 100, 0
+    );
+    const bool momentumPredictor = getSwitchOrDefault
+    (
+        pimple, "momentumPredictor", "solve the momentum predictor", true
+    );
+    getSwitchOrDefault
+    (
+        pimple, "consistent", "SIMPLEC pressure correction", false
+    );
+
+    if (!fvSolution.isDict("solvers"))
+    {
+        granularInput::fail
+        (
+            fvSolution, "solvers",
+            "sub-dictionary 'solvers' (the linear solvers and the controls"
+            " of " + alphaName + ") is missing"
+        );
+    }
+    const dictionary& solvers = fvSolution.subDict("solvers");
+
+    // The solver entry OpenFOAM selects for the phase fraction: the keyword
+    // or the first pattern that matches it
+    const entry* alphaEntry = solvers.findEntry(alphaName, keyType::REGEX);
+    if (!alphaEntry || !alphaEntry->isDict())
+    {
+        granularInput::fail
+        (
+            solvers, alphaName,
+            "sub-dictionary '" + alphaName + "' (the controls of MULES, e.g."
+            " \"" + alphaName + ".*\" { nAlphaCorr 1; nAlphaSubCycles 1;"
+            " cAlpha 1; nLimiterIter 3; ... }) is missing"
+        );
+    }
+    const dictionary& alpha = alphaEntry->dict();
+
+    // Mandatory as OpenFOAM reads them (alphaControls.H, interfaceProperties)
+    getLabel
+    (
+        alpha, "nAlphaCorr", "alpha corrections per outer corrector", 1, 100
+    );
+    getLabel
+    (
+        alpha, "nAlphaSubCycles", "alpha sub-cycles per time step", 1, 1000
+    );
+    granularInput::get
+    (
+        alpha, "cAlpha", dimless, "interface compression coefficient",
+        granularInput::range(0, true, 4, true)
+    );
+    const bool MULESCorr = getSwitchOrDefault
+    (
+        alpha, "MULESCorr", "semi-implicit MULES correction", false
+    );
+    // 0 iterations leave the MULES limiter at zero: the unbounded flux
+    // then overflows the momentum matrix. The limiter of the explicit
+    // solution defaults to 3 iterations, that of the semi-implicit
+    // correction (MULESCorr) has no default.
+    if (MULESCorr)
+    {
+        getLabel(alpha, "nLimiterIter", "MULES limiter iterations", 1, 100);
+    }
+    else
+    {
+        getLabelOrDefault
+        (
+            alpha, "nLimiterIter", "MULES limiter iterations", 1, 100, 3
+        );
+    }
+    getSwitchOrDefault
+    (
+        alpha, "alphaApplyPrevCorr",
+        "apply the previous iteration's compression correction", false
+    );
+
+    // The tolerances of every linear solver that gives them
+    const granularInput::range absolute(0, true, 1, false);
+    const granularInput::range fraction(0, true, 1, false);
+    for (const entry& e : solvers)
+    {
+        if (!e.isDict())
+        {
+            continue;
+        }
+        const dictionary& solver = e.dict();
+
+        // The defaults of lduMatrix::solver
+        const scalar tolerance = granularInput::getOrDefault
+        (
+            solver, "tolerance", dimless, "absolute residual to reach",
+            absolute, 1e-6
+        );
+        const scalar relTol = granularInput::getOrDefault
+        (
+            solver, "relTol", dimless, "residual reduction to reach",
+            fraction, 0
+        );
+
+        // Neither test can stop the solver, which iterates down to an
+        // exactly zero residual: PBiCGStab then divides 0 by 0, in the
+        // matrix of the entry or the next one it solves
+        if (tolerance == 0 && relTol == 0)
+        {
+            granularInput::fail
+            (
+                solver, "tolerance",
+                "keyword 'tolerance' 0 with relTol 0 (also its default) gives"
+                " the linear solver\n    no residual to stop at: it iterates"
+                " to an exactly zero residual, where PBiCGStab\n    divides by"
+                " zero. Give a tolerance > 0 (e.g. 1e-12) or a relTol in (0, 1)"
+            );
+        }
+        getLabelOrDefault
+        (
+            solver, "maxIter", "largest number of iterations", 1, 1000000, 1
+        );
+    }
+
+    // The matrices granularInterFoam solves, by the names of the solver
+    // entries OpenFOAM looks up (the final corrector's with "Final"): the
+    // pressure equation is a Laplacian (symmetric); the momentum predictor
+    // and the semi-implicit MULES predictor of the phase fraction have a
+    // convection term (asymmetric)
+    wordList asymmetric;
+    if (momentumPredictor)
+    {
+        asymmetric.append(wordList({"U", "UFinal"}));
+    }
+    if (MULESCorr)
+    {
+        asymmetric.append(wordList({alphaName, alphaName + "Final"}));
+    }
+    checkLinearSolvers(solvers, wordList({"p_rgh", "p_rghFinal"}), asymmetric);
+}
+
+
+Foam::word Foam::granularInputChecks::checkTransportProperties
+(
+    const dictionary& dict
+)
+{
+    const entry* phasesEntry = dict.findEntry("phases", keyType::LITERAL);
+
+    wordList phases;
+    if (phasesEntry && !phasesEntry->isDict())
+    {
+        const ITstream& is = phasesEntry->stream();
+        if
+        (
+            is.size() == 4
+         && is[0].isPunctuation() && is[0].pToken() == token::BEGIN_LIST
+         && is[1].isWord() && is[2].isWord()
+         && is[3].isPunctuation() && is[3].pToken() == token::END_LIST
+        )
+        {
+            phases = wordList({is[1].wordToken(), is[2].wordToken()});
+        }
+    }
+
+    if (phases.size() != 2)
+    {
+        granularInput::fail
+        (
+            dict, "phases",
+            "keyword 'phases' must name the granular phase and the ambient"
+            " fluid, in this order, e.g. phases (grains air);"
+        );
+    }
+
+    for (const word& phase : phases)
+    {
+        if (!dict.isDict(phase))
+        {
+            granularInput::fail
+            (
+                dict, phase,
+                "sub-dictionary '" + phase + "' (the transport model and"
+                " density of phase " + phase + ") is missing"
+            );
+        }
+        const dictionary& phaseDict = dict.subDict(phase);
+
+        granularInput::get
+        (
+            phaseDict, "rho", dimDensity, "density of phase " + phase,
+            granularInput::range(0, false, 1e5, true)
+        );
+
+        const entry* model =
+            phaseDict.findEntry("transportModel", keyType::LITERAL);
+
+        if
+        (
+            model && !model->isDict()
+         && model->stream().size() == 1
+         && model->stream()[0].isWord()
+         && model->stream()[0].wordToken() == "Newtonian"
+        )
+        {
+            // Water 1e-6, air 1.5e-5, glycerol 1e-3: a viscosity far above
+            // these has no meaning for the ambient fluid and overflows
+            // the momentum matrix
+            granularInput::get
+            (
+                phaseDict, "nu", dimViscosity,
+                "kinematic viscosity of phase " + phase,
+                granularInput::range(0, false, 1, true)
+            );
+        }
+    }
+
+    // A constant surface tension (a sub-dictionary selects a model): water
+    // 0.07 N/m, liquid metals up to about 2 N/m; 1e300 overflows the
+    // interface force
+    const entry* sigma = dict.findEntry("sigma", keyType::LITERAL);
+    if (sigma && !sigma->isDict())
+    {
+        granularInput::get
+        (
+            dict, "sigma", dimensionSet(1, 0, -2, 0, 0), "surface tension",
+            granularInput::range(0, true, 10, true)
+        );
+    }
+
+    return "alpha." + phases[0];
+}
+
+
+void Foam::granularInputChecks::checkGravity(const dictionary& gDict)
+{
+    const vector g(getVector(gDict, "value", "gravitational acceleration"));
+
+    // The components first: mag() of a vector with components near the
+    // overflow limit would overflow
+    if
+    (
+        !(cmptMax(cmptMag(g)) > 0 && cmptMax(cmptMag(g)) <= 1e3)
+     || !(mag(g) <= 1e3)
+    )
+    {
+        granularInput::fail
+        (
+            gDict, "value",
+            "keyword 'value' (gravitational acceleration, m/s2) must have"
+            " a magnitude in (0, 1e3], got " + text(g)
+        );
+    }
+}
+
+
+void Foam::granularInputChecks::checkCase(const fileName& caseDir)
+{
+    checkControlDict(readCaseFile(caseDir, "system/controlDict"));
+
+    const word alphaName
+    (
+        checkTransportProperties
+        (
+            readCaseFile(caseDir, "constant/transportProperties")
+        )
+    );
+
+    checkFvSolution(readCaseFile(caseDir, "system/fvSolution"), alphaName);
+
+    checkGravity(readCaseFile(caseDir, "constant/g"));
+
+    const dictionary granularProperties
+    (
+        readCaseFile(caseDir, "constant/granularProperties")
+    );
+    const granularControls controls(granularProperties);
+}
+
+
+// ************************************************************************* //

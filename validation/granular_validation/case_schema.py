@@ -1,0 +1,291 @@
+"""What every tutorial's ``system/caseSettings`` may hold: one schema per case kind.
+
+A schema names each entry the case takes, its kind (a finite number in an interval, an
+integer in an interval, or a word among allowed values), and the checks between entries
+(mu2 above mus, the time averages starting before endTime, at most 1e7 cells).
+:func:`check` holds a case's entries against it and returns every problem, each naming
+the keyword; unknown entries (with the closest known keyword) and missing ones count
+too.  The ranges are those of the project's shared table, which the library and solver
+checks apply to the same quantities.
+
+The entries come in shared blocks (the rheology, the ambient air and gravity, the time
+controls) and a geometry block per case.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+__all__ = ["Number", "Integer", "Word", "CaseSchema", "SCHEMAS", "check",
+           "describe_value"]
+
+
+def describe_value(value: object) -> str:
+    """How a value the reader returned reads in a message: 'nan', 'the word banana', ..."""
+    if value is None:
+        return "an empty value"
+    if isinstance(value, bool):
+        return f"the switch {'yes' if value else 'no'}"
+    if isinstance(value, (int, float)):
+        if value != 0 and openfoam_scalar(float(value)) == 0:
+            return f"{value!r} (which OpenFOAM reads as 0)"
+        return repr(value)
+    if isinstance(value, str):
+        if value.startswith(("$", "#")):
+            return (f"'{value}' (caseSettings takes plain values: derived quantities are "
+                    "computed in the dictionaries that use them)")
+        return f"the word '{value}'"
+    if isinstance(value, tuple):
+        return f"{len(value)} values ({' '.join(map(str, value))})"
+    if isinstance(value, Mapping):
+        return "a sub-dictionary"
+    try:
+        items = list(value)  # type: ignore[call-overload]
+    except TypeError:
+        return repr(value)
+    return f"a list ({' '.join(map(str, items))})"
+
+
+def _fmt(x: float) -> str:
+    """A bound as the shared table writes it: 1e6, 1e-9, 0.5, 90."""
+    if x != 0 and not 1e-3 <= abs(x) < 1e3:
+        mantissa, exponent = f"{x:e}".split("e")
+        return f"{mantissa.rstrip('0').rstrip('.')}e{int(exponent)}"
+    return f"{x:g}"
+
+
+#: OpenFOAM reads a number of magnitude at most this as 0 (doubleScalarVSMALL)
+OPENFOAM_VSMALL = 1e-300
+
+
+def openfoam_scalar(x: float) -> float:
+    """``x`` as OpenFOAM's dictionaries read it: underflow below 1e-300 rounded to 0."""
+    return 0.0 if abs(x) <= OPENFOAM_VSMALL else x
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+@dataclass(frozen=True)
+class Number:
+    """A finite real number in an interval; each end open or closed."""
+
+    low: float
+    high: float
+    low_closed: bool = False
+    high_closed: bool = True
+    unit: str = ""
+
+    def interval(self) -> str:
+        return (f"{'[' if self.low_closed else '('}{_fmt(self.low)}, {_fmt(self.high)}"
+                f"{']' if self.high_closed else ')'}")
+
+    def problem(self, value: object) -> str | None:
+        """None when ``value`` is allowed, else what it must be."""
+        if _is_number(value) and math.isfinite(float(value)):  # type: ignore[arg-type]
+            v = openfoam_scalar(float(value))  # type: ignore[arg-type]
+            above = v >= self.low if self.low_closed else v > self.low
+            below = v <= self.high if self.high_closed else v < self.high
+            if above and below:
+                return None
+        unit = f" {self.unit}" if self.unit else ""
+        return f"must be a finite number in {self.interval()}{unit}"
+
+
+@dataclass(frozen=True)
+class Integer:
+    """An integer in the closed interval [low, high]."""
+
+    low: int
+    high: int
+
+    def problem(self, value: object) -> str | None:
+        if isinstance(value, int) and not isinstance(value, bool) \
+                and self.low <= value <= self.high:
+            return None
+        return f"must be an integer in [{self.low}, {self.high}]"
+
+
+@dataclass(frozen=True)
+class Word:
+    """One of a few words."""
+
+    allowed: tuple[str, ...]
+
+    def problem(self, value: object) -> str | None:
+        if isinstance(value, str) and value in self.allowed:
+            return None
+        return f"must be one of {', '.join(self.allowed)}"
+
+
+Entry = Number | Integer | Word
+
+#: A check between entries: the settings (each of the right kind) to its problems, each
+#: naming the keywords
+CrossCheck = Callable[[Mapping[str, object]], list[str]]
+
+
+@dataclass(frozen=True)
+class CaseSchema:
+    """The entries of one kind of case, its number of cells, its checks between entries."""
+
+    entries: dict[str, Entry]
+    #: The mesh's number of cells from the settings, and the keywords it depends on
+    cells: Callable[[Mapping[str, float]], float]
+    cell_keywords: tuple[str, ...]
+    cross_checks: tuple[CrossCheck, ...] = field(default=())
+
+
+MAX_CELLS = 1e7
+
+#: Lengths make the mesh: below a micron its cell volumes underflow in double precision
+#: long before the grains stop being grains
+LENGTH = Number(1e-6, 1e3, low_closed=True, unit="m")
+CELLS = Integer(1, 10000)
+
+#: The mu(I) law's parameters that every case passes to the library
+RHEOLOGY: dict[str, Entry] = {
+    "d": Number(0.0, 1.0, unit="m"),
+    "rhoS": Number(0.0, 1e5, unit="kg/m3"),
+    "phi": Number(0.0, 1.0),
+    "mus": Number(0.0, 10.0),
+    "mu2": Number(0.0, 10.0),          # and above mus: _mu2_above_mus
+    "I0": Number(0.0, 100.0),
+    "pMin": Number(0.0, 1e6, unit="Pa"),
+    "etaMax": Number(0.0, 1e12, unit="Pa s"),
+}
+
+#: The choice of friction law and regularisation, with the parameters of the
+#: alternatives (passed through whichever is selected)
+RHEOLOGY_MODELS: dict[str, Entry] = {
+    "frictionLaw": Word(("JopPouliquen", "BarkerGray")),
+    "muInf": Number(0.0, 10.0, low_closed=True),
+    "alphaBG": Number(0.0, 2.0, high_closed=False),
+    "regularisation": Word(("cap", "ChauchatMedale")),
+    "lambda": Number(0.0, 1e6, unit="1/s"),
+}
+
+AMBIENT: dict[str, Entry] = {
+    "rhoAir": Number(0.0, 1e5, unit="kg/m3"),
+    "nuAir": Number(0.0, 1.0, unit="m2/s"),
+    "g0": Number(0.0, 1e3, unit="m/s2"),
+}
+
+SLOPE: dict[str, Entry] = {"theta": Number(0.0, 90.0, high_closed=False, unit="deg")}
+
+TIME: dict[str, Entry] = {
+    "endTime": Number(0.0, 1e6, unit="s"),
+    "writeInterval": Number(0.0, 1e6, unit="s"),
+    "maxCo": Number(0.0, 2.0),
+    "maxDeltaT": Number(1e-9, 1e3, low_closed=True, unit="s"),
+}
+
+def _mu2_above_mus(s: Mapping[str, object]) -> list[str]:
+    if float(s["mu2"]) > float(s["mus"]):  # type: ignore[arg-type]
+        return []
+    return [f"keyword 'mu2' must be above mus ({s['mus']}), got {s['mu2']}"]
+
+
+def _average_start_before_end(s: Mapping[str, object]) -> list[str]:
+    if float(s["averageStart"]) < float(s["endTime"]):  # type: ignore[arg-type]
+        return []
+    return [f"keyword 'averageStart' must be in [0, endTime) = [0, {s['endTime']}), "
+            f"got {s['averageStart']}"]
+
+
+def _collapse_box(s: Mapping[str, object]) -> list[str]:
+    """The box sides blockMeshDict derives stay within the lengths' range."""
+    w0, a = float(s["w0"]), float(s["a"])  # type: ignore[arg-type]
+    sides = (("boxLength", "'boxLength' w0", float(s["boxLength"]) * w0),  # type: ignore[arg-type]
+             ("boxHeight", "'boxHeight' 'a' w0", float(s["boxHeight"]) * a * w0))  # type: ignore[arg-type]
+    return [f"keyword '{key}' gives a box side {formula} = {length:g} m, at most "
+            f"{_fmt(LENGTH.high)} m (keyword 'w0')"
+            for key, formula, length in sides if not length <= LENGTH.high]
+
+
+def _layers(s: Mapping[str, float]) -> float:
+    return s["nx"] * (s["nz"] + s["nzAir"])
+
+
+INCLINED_PLANE = CaseSchema(
+    entries={**SLOPE, "h": LENGTH, **RHEOLOGY, **RHEOLOGY_MODELS, **AMBIENT,
+             "nz": CELLS, "nzAir": CELLS, "nx": CELLS, "L": LENGTH, **TIME},
+    cells=_layers, cell_keywords=("nx", "nz", "nzAir"), cross_checks=(_mu2_above_mus,))
+
+SSH = CaseSchema(
+    entries={**SLOPE, "H": LENGTH, "W": LENGTH, "muW": Number(0.0, 10.0),
+             "uSlip": Number(0.0, 1.0, unit="m/s"), **RHEOLOGY, **RHEOLOGY_MODELS, **AMBIENT,
+             "nz": CELLS, "nzAir": CELLS, "nx": CELLS, "L": LENGTH, **TIME},
+    cells=_layers, cell_keywords=("nx", "nz", "nzAir"), cross_checks=(_mu2_above_mus,))
+
+SSH3D = CaseSchema(
+    entries={**SLOPE, "H": LENGTH, "W": LENGTH, "muW": Number(0.0, 10.0), **RHEOLOGY,
+             **RHEOLOGY_MODELS, **AMBIENT, "nz": CELLS, "ny": CELLS, "nzAir": CELLS,
+             "nx": CELLS, "L": LENGTH, **TIME},
+    cells=lambda s: s["ny"] * _layers(s), cell_keywords=("nx", "ny", "nz", "nzAir"),
+    cross_checks=(_mu2_above_mus,))
+
+CHUTE = CaseSchema(
+    entries={**SLOPE, "L": LENGTH, "W": LENGTH, "muW": Number(0.0, 10.0, low_closed=True),
+             "q": Number(0.0, 1e4, unit="kg/s"), "hIn": LENGTH, "hAir": LENGTH,
+             **RHEOLOGY, **RHEOLOGY_MODELS, **AMBIENT,
+             "nx": CELLS, "ny": CELLS, "nzIn": CELLS, "nzAir": CELLS, **TIME,
+             "averageStart": Number(0.0, 1e6, low_closed=True, high_closed=False, unit="s")},
+    cells=lambda s: s["nx"] * s["ny"] * (s["nzIn"] + s["nzAir"]),
+    cell_keywords=("nx", "ny", "nzIn", "nzAir"),
+    cross_checks=(_mu2_above_mus, _average_start_before_end))
+
+COLUMN_COLLAPSE = CaseSchema(
+    entries={"a": Number(0.0, 100.0), "w0": LENGTH,
+             "boxLength": Number(1.0, 1000.0, low_closed=True),
+             "boxHeight": Number(1.0, 100.0, low_closed=True),
+             **RHEOLOGY, **AMBIENT, "nx": CELLS, "nz": CELLS, **TIME},
+    cells=lambda s: s["nx"] * s["nz"], cell_keywords=("nx", "nz"),
+    cross_checks=(_mu2_above_mus, _collapse_box))
+
+#: The schema of each tutorial, by case kind (the tutorial's folder name)
+SCHEMAS: dict[str, CaseSchema] = {
+    "inclinedPlane": INCLINED_PLANE, "SSH": SSH, "SSH3D": SSH3D,
+    "holyoakeChute38": CHUTE, "columnCollapse": COLUMN_COLLAPSE,
+}
+
+
+def check(settings: Mapping[str, object], schema: CaseSchema) -> list[str]:
+    """Every problem of ``settings`` against ``schema``, each naming its keyword.
+
+    ``settings`` are the values as read (numbers, words, lists, None for an empty
+    value).  Each entry is checked on its own first; the checks between entries and the
+    number of cells follow only when the entries they need are all right.
+    """
+    problems: list[str] = []
+    known = list(schema.entries)
+    for key in settings:
+        if key not in schema.entries:
+            close = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+            hint = f": did you mean '{close[0]}'?" if close else ""
+            problems.append(f"keyword '{key}' is not an entry of this case{hint} "
+                            f"(known: {', '.join(known)})")
+    entries_ok = True
+    for key, entry in schema.entries.items():
+        if key not in settings:
+            problems.append(f"keyword '{key}' is missing (it {entry.problem(None)})")
+            entries_ok = False
+            continue
+        problem = entry.problem(settings[key])
+        if problem is not None:
+            problems.append(f"keyword '{key}' {problem}, got {describe_value(settings[key])}")
+            entries_ok = False
+    if not entries_ok:
+        return problems
+    for cross in schema.cross_checks:
+        problems += cross(settings)
+    cells = schema.cells({k: float(settings[k]) for k in schema.cell_keywords})  # type: ignore[arg-type]
+    if cells > MAX_CELLS:
+        names = ", ".join(f"'{k}'" for k in schema.cell_keywords)
+        problems.append(f"keywords {names} give a mesh of {_fmt(cells)} cells, at most "
+                        f"{_fmt(MAX_CELLS)}")
+    return problems
