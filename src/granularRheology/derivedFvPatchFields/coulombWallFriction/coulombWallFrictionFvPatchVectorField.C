@@ -97,7 +97,7 @@ coulombWallFrictionFvPatchVectorField
     // What fvPatchField reads of every patch field (partialSlip's dictionary
     // constructor, which would read them, needs valueFraction)
     dict.readIfPresent("patchType", patchType(), keyType::LITERAL);
-    #if (OPENFOAM >= 2012)
+    #if (OPENFOAM >= 2112)
     bool implicit = false;
     if (dict.readIfPresent("useImplicit", implicit, keyType::LITERAL))
     {
@@ -180,7 +180,7 @@ Foam::wordList Foam::coulombWallFrictionFvPatchVectorField::keywords()
     return wordList
     ({
         "type", "patchType",
-        #if (OPENFOAM >= 2012)
+        #if (OPENFOAM >= 2112)
         "useImplicit",
         #endif
         "value", "muW", "pGrain", "mu", "alpha", "valueFraction"

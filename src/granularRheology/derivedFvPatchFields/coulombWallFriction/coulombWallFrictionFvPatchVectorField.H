@@ -63,7 +63,7 @@ Usage
     \endverbatim
     Also accepted: the keywords OpenFOAM's fvPatchField reads of every
     patch field, type, value, patchType (kept, and written back) and, from
-    ESI v2012, useImplicit; and valueFraction, the slip fraction f that
+    ESI v2112, useImplicit; and valueFraction, the slip fraction f that
     this condition writes with the fields: a restart reads its own output
     (refusing the entry would stop every restart) and its first wall value
     is that of the written fraction, before the first evaluation sets f
