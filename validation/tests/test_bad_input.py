@@ -246,16 +246,8 @@ def test_bad_value_written_in_place_does_not_blame_case_settings(meshed_case: Pa
 @pytest.mark.parametrize("what,entries,keyword", BAD_RHEOLOGY, ids=[b[0] for b in BAD_RHEOLOGY])
 def test_bad_rheology_entry(meshed_case: Path, tmp_path: Path, what: str,
                             entries: dict[str, str | None], keyword: str) -> None:
-    case = tmp_path / "case"
-    shutil.copytree(meshed_case, case)
-    for key, value in entries.items():
-        if value is None:
-            run(["foamDictionary", "-entry", f"rheology.{key}", "-remove", DICT], cwd=case)
-        else:
-            set_entry(case, DICT, f"rheology.{key}", value)
-    proc = run(["Test-granularRheology", "-checkInput"], cwd=case, check=False)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode != 0, f"{what}: accepted\n{out[-1500:]}"
+    returncode, out = _check_input(meshed_case, tmp_path, entries)
+    assert returncode != 0, f"{what}: accepted\n{out[-1500:]}"
     assert "FOAM FATAL IO ERROR" in out, out[-1500:]
     assert keyword in out, f"{what}: message does not name {keyword}\n{out[-1500:]}"
     assert "rheologyTest" in out, f"{what}: message does not name the file\n{out[-1500:]}"
