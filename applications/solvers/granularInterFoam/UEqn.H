@@ -42,10 +42,15 @@ forAll(muf.boundaryField(), patchi)
     }
 }
 
-// Wall conditions (coulombWallFriction) see the viscosity of the wall flux
+// Wall conditions (coulombWallFriction) see the viscosity of the wall flux.
+// Not the coupled patches: there mu holds the neighbour cells' viscosity, which
+// the transpose term's interpolation of mu dev2(T(grad U)) needs
 forAll(mu.boundaryField(), patchi)
 {
-    mu.boundaryFieldRef()[patchi] == muf.boundaryField()[patchi];
+    if (!mu.boundaryField()[patchi].coupled())
+    {
+        mu.boundaryFieldRef()[patchi] == muf.boundaryField()[patchi];
+    }
 }
 
 fvVectorMatrix UEqn

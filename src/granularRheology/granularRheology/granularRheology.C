@@ -163,6 +163,12 @@ void Foam::granularRheology::updateGrainPressure()
             pGrainBf[patchi]
         );
     }
+
+    // A processor patch of p holds the neighbour cells' pressure but one of
+    // gh the faces' gh: their difference is no pressure of either side. The
+    // neighbours' own pGrain instead, as a decomposed mesh's face viscosity
+    // needs (etaFace) to equal the undecomposed one
+    pGrain_.correctBoundaryConditions();
 }
 
 
@@ -475,6 +481,7 @@ void Foam::granularRheology::correct()
 void Foam::granularRheology::correct(const volScalarField& pGrainUnclipped)
 {
     pGrain_ = max(pGrainUnclipped, dimensionedScalar("pMin", dimPressure, pMin_));
+    pGrain_.correctBoundaryConditions();
     update();
 }
 
