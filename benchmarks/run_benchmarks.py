@@ -210,7 +210,11 @@ def _cost_row(v: Variant, runs: list[Run], reference: list[Run] | None,
 
 def variants(collapse_cells: tuple[int, int]) -> list[Variant]:
     nx, nz = collapse_cells
-    collapse = {"nx": str(nx), "nz": str(nz)}
+    # The tutorial's collapse at a = 1 in a box 4 L0 long: nx x nz cells of L0/(nx/4)
+    L0 = 0.02
+    dx = 4 * L0 / nx
+    collapse = {"a": "1", "L0": f"{L0:g}", "d": "0.0005", "boxLength": "4", "dx": repr(dx),
+                "headroom": repr(nz * dx / L0 - 1)}
     newtonian = {"grains.transportModel": "Newtonian", "grains.nu": "1e-4"}
     bg = {"grains.muICoeffs.frictionLaw": "BarkerGray", "grains.muICoeffs.muInf": "0.05",
           "grains.muICoeffs.alpha": "1.9"}

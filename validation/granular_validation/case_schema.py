@@ -197,14 +197,25 @@ def _average_start_before_end(s: Mapping[str, object]) -> list[str]:
             f"got {s['averageStart']}"]
 
 
-def _collapse_box(s: Mapping[str, object]) -> list[str]:
-    """The box sides blockMeshDict derives stay within the lengths' range."""
-    w0, a = float(s["w0"]), float(s["a"])  # type: ignore[arg-type]
-    sides = (("boxLength", "'boxLength' w0", float(s["boxLength"]) * w0),  # type: ignore[arg-type]
-             ("boxHeight", "'boxHeight' 'a' w0", float(s["boxHeight"]) * a * w0))  # type: ignore[arg-type]
-    return [f"keyword '{key}' gives a box side {formula} = {length:g} m, at most "
-            f"{_fmt(LENGTH.high)} m (keyword 'w0')"
-            for key, formula, length in sides if not length <= LENGTH.high]
+def _collapse_mesh(s: Mapping[str, object]) -> list[str]:
+    """The box blockMeshDict derives stays within the lengths' range, and its cells
+    resolve the column: at least 8 across L0 and 4 across H0 = a L0."""
+    L0, a, dx = (float(s[k]) for k in ("L0", "a", "dx"))  # type: ignore[arg-type]
+    problems = []
+    sides = (("boxLength", "'boxLength' L0", float(s["boxLength"]) * L0),  # type: ignore[arg-type]
+             ("headroom", "('a' + 'headroom') L0", (a + float(s["headroom"])) * L0))  # type: ignore[arg-type]
+    problems += [f"keyword '{key}' gives a box side {formula} = {length:g} m, at most "
+                 f"{_fmt(LENGTH.high)} m (keyword 'L0')"
+                 for key, formula, length in sides if not length <= LENGTH.high]
+    if not dx <= min(L0 / 8, a * L0 / 4):
+        problems.append(f"keyword 'dx' must resolve the column, at most min(L0/8, a L0/4) "
+                        f"= {min(L0 / 8, a * L0 / 4):g} m, got {dx:g}")
+    return problems
+
+
+def _collapse_cells(s: Mapping[str, float]) -> float:
+    return (round(s["boxLength"] * s["L0"] / s["dx"])
+            * round((s["a"] + s["headroom"]) * s["L0"] / s["dx"]))
 
 
 def _layers(s: Mapping[str, float]) -> float:
@@ -239,18 +250,70 @@ CHUTE = CaseSchema(
     cell_keywords=("nx", "ny", "nzIn", "nzAir"),
     cross_checks=(_mu2_above_mus, _average_start_before_end))
 
+#: The collapse gives its times in units of sqrt(H0/g0)
+COLLAPSE_TIME: dict[str, Entry] = {
+    "endTime": Number(0.0, 1e6, unit="sqrt(H0/g0)"),
+    "writeInterval": Number(0.0, 1e6, unit="sqrt(H0/g0)"),
+    "profileInterval": Number(0.0, 1e6, unit="sqrt(H0/g0)"),
+    "maxCo": TIME["maxCo"],
+    "maxDeltaT": TIME["maxDeltaT"],
+}
+
 COLUMN_COLLAPSE = CaseSchema(
-    entries={"a": Number(0.0, 100.0), "w0": LENGTH,
-             "boxLength": Number(1.0, 1000.0, low_closed=True),
-             "boxHeight": Number(1.0, 100.0, low_closed=True),
-             **RHEOLOGY, **AMBIENT, "nx": CELLS, "nz": CELLS, **TIME},
-    cells=lambda s: s["nx"] * s["nz"], cell_keywords=("nx", "nz"),
-    cross_checks=(_mu2_above_mus, _collapse_box))
+    entries={"a": Number(0.05, 50.0, low_closed=True), "L0": LENGTH,
+             "boxLength": Number(1.0, 1000.0),
+             "headroom": Number(0.0, 100.0),
+             "base": Word(("noSlip", "coulomb")), "muW": Number(0.0, 10.0, low_closed=True),
+             **{**RHEOLOGY, "etaMax": Number(0.0, 1e12, unit="rhoS phi sqrt(g0 L0^3)")},
+             **RHEOLOGY_MODELS, **AMBIENT, "dx": LENGTH, **COLLAPSE_TIME},
+    cells=_collapse_cells, cell_keywords=("boxLength", "L0", "dx", "a", "headroom"),
+    cross_checks=(_mu2_above_mus, _collapse_mesh))
+
+def _silo_geometry(s: Mapping[str, object]) -> list[str]:
+    """The orifice fits in the floor and the cells resolve it: D < W, at least 4 cells
+    across D and 2 across the floor on each side, cells no larger than a grain, and the
+    box within the lengths' range."""
+    W, D, H, headroom, d, dx = (float(s[k]) for k in  # type: ignore[arg-type]
+                                ("W", "D", "H", "headroom", "d", "dx"))
+    problems = []
+    if not D < W:
+        problems.append(f"keyword 'D' (the orifice) must be narrower than the silo, "
+                        f"W = {W:g} m, got {D:g}")
+    elif not 0.5 * (W - D) >= 2 * dx:
+        problems.append(f"keyword 'W' leaves (W - D)/2 = {0.5 * (W - D):g} m of floor beside "
+                        f"the orifice, at least 2 cells (2 dx = {2 * dx:g} m)")
+    if not D >= 4 * dx:
+        problems.append(f"keyword 'dx' must resolve the orifice with at least 4 cells, at "
+                        f"most D/4 = {D / 4:g} m, got {dx:g}")
+    if not dx <= d:
+        problems.append(f"keyword 'dx' must be at most the grain diameter d = {d:g} m (the "
+                        f"flow at the orifice is a few grains wide), got {dx:g}")
+    if not dx <= min(H, headroom):
+        problems.append(f"keyword 'dx' must be at most min(H, headroom) = "
+                        f"{min(H, headroom):g} m (a cell of fill and one of air), got {dx:g}")
+    if not H + headroom <= LENGTH.high:
+        problems.append(f"keywords 'H' and 'headroom' give a box {H + headroom:g} m high, at "
+                        f"most {_fmt(LENGTH.high)} m")
+    return problems
+
+
+def _silo_cells(s: Mapping[str, float]) -> float:
+    """The full width's cells (the half domain has half of them)."""
+    return round(s["W"] / s["dx"]) * round((s["H"] + s["headroom"]) / s["dx"])
+
+
+SILO = CaseSchema(
+    entries={"W": LENGTH, "D": LENGTH, "H": LENGTH, "headroom": LENGTH,
+             "domain": Word(("half", "full")), "g0": AMBIENT["g0"],
+             **RHEOLOGY, **RHEOLOGY_MODELS,
+             "rhoAir": AMBIENT["rhoAir"], "nuAir": AMBIENT["nuAir"], "dx": LENGTH, **TIME},
+    cells=_silo_cells, cell_keywords=("W", "H", "headroom", "dx"),
+    cross_checks=(_mu2_above_mus, _silo_geometry))
 
 #: The schema of each tutorial, by case kind (the tutorial's folder name)
 SCHEMAS: dict[str, CaseSchema] = {
     "inclinedPlane": INCLINED_PLANE, "SSH": SSH, "SSH3D": SSH3D,
-    "holyoakeChute38": CHUTE, "columnCollapse": COLUMN_COLLAPSE,
+    "holyoakeChute38": CHUTE, "columnCollapse": COLUMN_COLLAPSE, "silo": SILO,
 }
 
 

@@ -61,7 +61,7 @@ from typing import Literal
 
 import pandas as pd
 
-from . import caseinfo
+from . import caseinfo, collapse
 from .study import RUN_OUTPUTS
 
 TUTORIALS_DIR = Path(__file__).resolve().parents[2] / "tutorials" / "granularInterFoam"
@@ -79,10 +79,13 @@ SHORT_STEPS = 5
 
 #: Entries of caseSettings set before the mutation to keep a tutorial's run cheap, besides
 #: endTime and writeInterval (:func:`shorten`): the chute on a coarse mesh, its averages
-#: from the start (averageStart must stay below the short endTime)
+#: from the start (averageStart must stay below the short endTime); the collapse the
+#: suite's reduced one
 SHORT_SETTINGS: dict[str, dict[str, str]] = {
     "holyoakeChute38": {"nx": "10", "ny": "4", "nzIn": "4", "nzAir": "2",
                         "averageStart": "0"},
+    "columnCollapse": {k: v for k, v in collapse.SMALL_SETTINGS.items()
+                       if k not in ("endTime", "writeInterval")},
 }
 
 #: Environment variable that makes a tutorial's Allrun skip its validation step
@@ -387,13 +390,22 @@ def short_end_time(case: Path) -> str:
     return repr(SHORT_STEPS * float(values["deltaT"]))
 
 
+#: The unit of caseSettings' times [s] where it is not the second: the collapse's
+#: sqrt(H0/g0), from its settings
+TIME_UNITS: dict[str, Callable[[Mapping[str, float | str]], float]] = {
+    "columnCollapse": collapse.time_scale}
+
+
 def shorten(case: Path, tutorial: str) -> None:
     """A few time steps, the last one written (endTime = writeInterval), with the cheap
     settings of :data:`SHORT_SETTINGS` (the chute keeps its 2 ranks)."""
-    end = short_end_time(case)
-    for key, value in {"endTime": end, "writeInterval": end,
-                       **SHORT_SETTINGS.get(tutorial, {})}.items():
+    for key, value in SHORT_SETTINGS.get(tutorial, {}).items():
         caseinfo.set_entry(case, "system/caseSettings", key, value)
+    end = float(short_end_time(case))
+    if tutorial in TIME_UNITS:
+        end /= TIME_UNITS[tutorial](caseinfo.read_case_settings(case))
+    for key in ("endTime", "writeInterval"):
+        caseinfo.set_entry(case, "system/caseSettings", key, repr(end))
 
 
 def prepare(mutation: Mutation, case: Path) -> Path:

@@ -620,3 +620,137 @@ def plot_chute_study(table: pd.DataFrame, profiles: Mapping[str, pd.DataFrame],
             Patch(color="0.85", label=f"steady band, |tanθ − μ| < {steady_mu:g}")]
     fig.legend(handles=key, loc="outside right upper", fontsize="small")
     return _save(fig, path)
+
+
+# ---------------------------------------------------------------------------------------
+# Column collapse
+
+_X_OVER_L0 = "distance from the axis x/L0"
+_H_OVER_L0 = "thickness h/L0"
+
+
+def plot_collapse_deposit(x: npt.ArrayLike, h: npt.ArrayLike,
+                          discrete: Sequence[Series] | None, path: PathLike,
+                          title: str = "", others: Mapping[str, Series] | None = None) -> Path:
+    """The simulated deposit h(x) (lengths in L0) over the discrete initial column and
+    deposit (``discrete``: (x, h) of the first and last blocks, black), with further
+    simulated deposits ``others`` (a label to (x, h))."""
+    fig, (ax,) = _figure(width=7.0, height=3.2)
+    colour = _ColourKey()
+    if discrete is not None:
+        (x0, h0), (xf, hf) = discrete
+        ax.plot(np.abs(np.asarray(x0)), h0, ".", ms=2, color="0.6", label="discrete, t = 0")
+        ax.plot(np.abs(np.asarray(xf)), hf, ".", ms=3, color="black", label="discrete deposit")
+    ax.plot(np.asarray(x, dtype=float), np.asarray(h, dtype=float), "-", color=colour("run"),
+            label="granularInterFoam")
+    for name, (xo, ho) in (others or {}).items():
+        ax.plot(np.asarray(xo, dtype=float), np.asarray(ho, dtype=float), "--",
+                color=colour(name), label=name)
+    ax.set_xlabel(_X_OVER_L0)
+    ax.set_ylabel(_H_OVER_L0)
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    return _finish(fig, [ax], path, title)
+
+
+def plot_collapse_history(t_star: npt.ArrayLike, front: npt.ArrayLike, height: npt.ArrayLike,
+                          discrete: "pd.DataFrame | None", grains: "pd.DataFrame | None",
+                          path: PathLike, title: str = "") -> Path:
+    """Front x_f/L0 (left) and height at the axis h(0)/L0 (right) against t*, with the
+    discrete values (``discrete``: columns t*, front, height; black squares) and those
+    measured here from the discrete grains (``grains``, open circles)."""
+    fig, axes = _figure(2, width=4.5, height=3.5)
+    t = np.asarray(t_star, dtype=float)
+    for ax, values, column, label in ((axes[0], front, "front", "front x_f/L0"),
+                                      (axes[1], height, "height", "height at the axis h(0)/L0")):
+        ax.plot(t, np.asarray(values, dtype=float), "-", color=_colour(0),
+                label="granularInterFoam")
+        if discrete is not None:
+            ax.plot(discrete["t*"], discrete[column], "s", color="black",
+                    label="discrete (Lagrée et al. 2011)")
+        if grains is not None:
+            ax.plot(grains["t*"], grains[column], "o", mfc="none", color="0.4",
+                    label="from the discrete grains")
+        ax.set_xlabel("time t* = t sqrt(g/H0)")
+        ax.set_ylabel(label)
+    return _finish(fig, axes, path, title)
+
+
+def plot_collapse_snapshots(snapshots: Sequence[tuple[float, np.ndarray, np.ndarray,
+                                                      np.ndarray, np.ndarray]],
+                            path: PathLike, title: str = "") -> Path:
+    """One panel per time: the simulated surface h(x) (line) over the discrete grains'
+    centres (grey dots); each item is (t*, x, h, grain |x|, grain y), lengths in L0."""
+    n = len(snapshots)
+    ncols = min(3, n)
+    nrows = math.ceil(n / ncols)
+    fig, grid = _grid(nrows, ncols, 4.2, 2.6)
+    axes = list(grid.flat)
+    for ax, (t, x, h, gx, gy) in zip(axes, snapshots):
+        ax.plot(gx, gy, ".", ms=1, color="0.6", label="discrete grains")
+        ax.plot(x, h, "-", color=_colour(0), label="granularInterFoam")
+        ax.set_title(f"t* = {t:g}", fontsize="small")
+        ax.set_xlabel(_X_OVER_L0)
+        ax.set_ylabel("height z/L0")
+        ax.set_xlim(0, max(float(np.max(gx)), float(x[h > 0].max()) if np.any(h > 0) else 1.0))
+        ax.set_ylim(bottom=0)
+    for ax in axes[n:]:
+        ax.set_axis_off()
+    return _finish(fig, axes[:n], path, title)
+
+
+def plot_collapse_scaling(a: npt.ArrayLike, runout: npt.ArrayLike, a_discrete: npt.ArrayLike,
+                          runout_discrete: npt.ArrayLike,
+                          law: Callable[[np.ndarray], npt.ArrayLike], path: PathLike,
+                          fit: tuple[float, float] | None = None, title: str = "") -> Path:
+    """(L_inf - L0)/L0 against a on log-log axes: the runs, the discrete points (black
+    squares), an experimental law (grey line) and the runs' power-law fit (n, c) of
+    c a^n (dashed)."""
+    fig, (ax,) = _figure(width=5.5, height=4.2)
+    a = np.asarray(a, dtype=float)
+    ax.loglog(a, np.asarray(runout, dtype=float), "o", color=_colour(0),
+              label="granularInterFoam (2D)")
+    ax.loglog(a_discrete, runout_discrete, "s", color="black",
+              label="discrete 2D (Lagrée et al. 2011)")
+    grid = np.geomspace(min(a.min(), 0.5), max(a.max(), 10.0), 200)
+    ax.loglog(grid, law(grid), "-", color="0.5", label="quasi-2D experiments (Lube et al. 2005)")
+    if fit is not None and all(math.isfinite(v) for v in fit):
+        n, c = fit
+        ax.loglog(grid[grid > 2.3], c * grid[grid > 2.3] ** n, "--", color=_colour(0),
+                  label=f"fit {c:.2g} a^{n:.2f}")
+    ax.set_xlabel("aspect ratio a = H0/L0")
+    ax.set_ylabel("run-out (L_inf - L0)/L0")
+    return _finish(fig, [ax], path, title)
+
+
+def plot_collapse_yielded(maps: Sequence[tuple[float, np.ndarray, np.ndarray]], dx: float,
+                          path: PathLike, title: str = "", at_most: int = 6) -> Path:
+    """The grains (alpha >= 0.5) coloured flowing (yielded, |tau| >= mus p) or static, one
+    panel per written time (``maps``: t*, alpha and yielded on the (nz, nx) grid of
+    square cells of side ``dx``, in L0), at most ``at_most`` of them spread over the run."""
+    from matplotlib.colors import ListedColormap
+
+    if len(maps) > at_most:
+        keep = np.unique(np.linspace(0, len(maps) - 1, at_most).round().astype(int))
+        maps = [maps[k] for k in keep]
+    n = len(maps)
+    ncols = min(2, n)
+    nrows = math.ceil(n / ncols)
+    nz, nx = maps[0][1].shape
+    fig, grid = _grid(nrows, ncols, 5.0, max(1.2, 5.0 * nz / nx) + 0.6)
+    axes = list(grid.flat)
+    colours = ListedColormap(["white", "0.55", _colour(1)])   # air, static, flowing
+    for ax, (t, alpha, yielded) in zip(axes, maps):
+        state = np.where(alpha < 0.5, 0, np.where(yielded > 0.5, 2, 1))
+        ax.imshow(state, origin="lower", cmap=colours, vmin=0, vmax=2,
+                  extent=(0, nx * dx, 0, nz * dx), interpolation="nearest")
+        ax.set_title(f"t* = {t:.3g}", fontsize="small")
+        ax.set_xlabel(_X_OVER_L0)
+        ax.set_ylabel("height z/L0")
+    for ax in axes[n:]:
+        ax.set_axis_off()
+    handles = [Patch(color="0.55", label="static"), Patch(color=_colour(1), label="flowing")]
+    axes[0].legend(handles=handles, fontsize="x-small")
+    if title:
+        fig.suptitle(title, fontsize="medium")
+    return _save(fig, path)

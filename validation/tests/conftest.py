@@ -13,7 +13,7 @@ PROJECT_DIR = Path(__file__).resolve().parents[2]
 TUTORIALS = PROJECT_DIR / "tutorials" / "granularInterFoam"
 TEST_CASES = Path(__file__).resolve().parent / "cases"
 
-from granular_validation import study
+from granular_validation import collapse, study
 # The tests set entries of their cases as the harness does: ``from conftest import set_entry``
 from granular_validation.caseinfo import set_entry  # noqa: F401  (re-exported)
 
@@ -62,9 +62,16 @@ def foam_environment(request: pytest.FixtureRequest) -> None:
         request.getfixturevalue("_foam_build")
 
 
+#: The suite's reduced variant of a tutorial whose default is too large for it: set on
+#: every copy (:func:`copy_case`, the ``tutorial`` fixture) before a test's own settings
+SUITE_SETTINGS: dict[str, dict[str, str]] = {"columnCollapse": collapse.SMALL_SETTINGS}
+
+
 def copy_case(source: Path, destination: Path) -> Path:
-    """Copy a case without its run outputs; restore 0.orig as 0."""
+    """Copy a case without its run outputs (in its suite variant); restore 0.orig as 0."""
     shutil.copytree(source, destination, ignore=study.RUN_OUTPUTS)
+    for key, value in SUITE_SETTINGS.get(source.name, {}).items():
+        set_entry(destination, "system/caseSettings", key, value)
     if (destination / "0.orig").is_dir():
         shutil.copytree(destination / "0.orig", destination / "0")
     return destination
@@ -72,8 +79,9 @@ def copy_case(source: Path, destination: Path) -> Path:
 
 @pytest.fixture
 def tutorial(tmp_path: Path):
-    """Factory: a fresh copy of a tutorial, meshed and initialised."""
+    """Factory: a fresh copy of a tutorial (in its suite variant), meshed and initialised."""
     def make(name: str, **settings: object) -> Path:
         return study.prepare(TUTORIALS / name, tmp_path / name,
-                             {key: str(value) for key, value in settings.items()})
+                             {**SUITE_SETTINGS.get(name, {}),
+                              **{key: str(value) for key, value in settings.items()}})
     return make

@@ -260,7 +260,7 @@ def test_bad_rheology_entry(meshed_case: Path, tmp_path: Path, what: str,
 FV = "sidewallFriction.sidewallFrictionCoeffs"
 BAD_SOLVER_INPUT = [
     ("granular rho differs from phi*rhoS", "columnCollapse", "constant/transportProperties",
-     "grains.rho", "1500", "rho"),
+     "grains.rho", "1400", "rho"),
     ("unknown friction law in the solver", "columnCollapse", "constant/transportProperties",
      "grains.muICoeffs.frictionLaw", "Coulomb", "frictionLaw"),
     ("negative etaMax in the solver", "columnCollapse", "constant/transportProperties",

@@ -58,7 +58,8 @@ def _column(case: Path) -> tuple[float, float, float]:
     run(["postProcess", "-func", "writeCellCentres", "-time", "0"], cwd=case)
     C = foamio.read_internal_field(case / "0" / "C")
     alpha = foamio.read_internal_field(case / "0" / "alpha.grains")
-    x, z = np.unique(C[:, 0]), np.unique(C[:, 2])
+    # Binary fields carry the centres' round-off: 1e-12 m tells cells apart
+    x, z = np.unique(C[:, 0].round(12)), np.unique(C[:, 2].round(12))
     dx, dz = x[1] - x[0], z[1] - z[0]
     grains = alpha > 0.5
     return (C[grains, 0].max() + dx / 2, C[grains, 2].max() + dz / 2, z.max() + dz / 2)
@@ -68,15 +69,16 @@ def test_foam_dictionary_set_carries_through(tmp_path: Path) -> None:
     """foamDictionary -set of the aspect ratio: the column and the box follow (they froze
     at a = 1 when caseSettings derived them with #eval)."""
     case = copy_case(TUTORIALS / "columnCollapse", tmp_path / "columnCollapse")
-    w0 = float(read_case_settings(case)["w0"])
+    settings = read_case_settings(case)
+    L0, headroom = float(settings["L0"]), float(settings["headroom"])
     run(["foamDictionary", "-entry", "a", "-set", "2", "system/caseSettings"], cwd=case)
     assert read_case_settings(case)["a"] == 2
-    run(["blockMesh"], cwd=case)
+    run(["./Allmesh"], cwd=case)
     run(["setFields"], cwd=case)
     width, height, box = _column(case)
-    assert width == pytest.approx(w0, rel=1e-9)
-    assert height == pytest.approx(2 * w0, rel=1e-9)
-    assert box == pytest.approx(2 * height, rel=1e-9)      # boxHeight column heights
+    assert width == pytest.approx(L0, rel=1e-9)
+    assert height == pytest.approx(2 * L0, rel=1e-9)
+    assert box == pytest.approx((2 + headroom) * L0, rel=1e-9)    # headroom L0 of air
 
 
 def test_study_sets_entries_with_foamlib(tmp_path: Path) -> None:

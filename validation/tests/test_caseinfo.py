@@ -102,7 +102,8 @@ def test_bad_number_is_refused(value: object, got: str) -> None:
     ("SSH", "alphaBG", 2, "(0, 2)"), ("SSH", "muInf", -0.1, "[0, 10]"), ("SSH", "uSlip", 0, "(0, 1]"),
     ("SSH", "muW", 0, "(0, 10]"), ("holyoakeChute38", "muW", -0.35, "[0, 10]"),
     ("holyoakeChute38", "averageStart", -1, "[0, 1e6)"), ("holyoakeChute38", "q", 2e4, "(0, 1e4]"),
-    ("columnCollapse", "a", 101, "(0, 100]"), ("columnCollapse", "boxHeight", 0.5, "[1, 100]"),
+    ("columnCollapse", "a", 51, "[0.05, 50]"), ("columnCollapse", "headroom", 0, "(0, 100]"),
+    ("columnCollapse", "boxLength", 1, "(1, 1e3]"), ("columnCollapse", "dx", 0, "[1e-6, 1e3]"),
     ("columnCollapse", "pMin", 0, "(0, 1e6]"), ("columnCollapse", "etaMax", 1e13, "(0, 1e12]"),
 ])
 def test_out_of_range_is_refused(kind: str, key: str, value: float, interval: str) -> None:
@@ -112,7 +113,7 @@ def test_out_of_range_is_refused(kind: str, key: str, value: float, interval: st
 
 @pytest.mark.parametrize("value", [0, 10001, 12.5, 16.0, "16", None])
 def test_bad_cell_count_is_refused(value: object) -> None:
-    (problem,) = _problems("columnCollapse", nz=value)
+    (problem,) = _problems("inclinedPlane", nz=value)
     assert problem.startswith("keyword 'nz' must be an integer in [1, 10000], got"), problem
 
 
@@ -142,8 +143,14 @@ def test_cross_checks() -> None:
     assert problem == ("keywords 'nx', 'ny', 'nz', 'nzAir' give a mesh of 4.8e7 cells, at most "
                        "1e7")
     assert _problems("holyoakeChute38", nx=10000, ny=10, nzIn=50, nzAir=50) == []  # 1e7 exactly
-    (problem,) = _problems("columnCollapse", w0=500, boxLength=4)
-    assert problem.startswith("keyword 'boxLength' gives a box side 'boxLength' w0 = 2000 m"), problem
+    (problem,) = _problems("columnCollapse", L0=500, a=1, dx=50, boxLength=4)
+    assert problem.startswith("keyword 'boxLength' gives a box side 'boxLength' L0 = 2000 m"), problem
+    (problem,) = _problems("columnCollapse", a=0.1, dx=0.01)     # 2.7 cells across H0
+    assert problem == ("keyword 'dx' must resolve the column, at most min(L0/8, a L0/4) = "
+                       "0.0027 m, got 0.01"), problem
+    (problem,) = _problems("columnCollapse", L0=0.1, dx=1e-5)
+    assert problem.startswith("keywords 'boxLength', 'L0', 'dx', 'a', 'headroom' give a mesh "
+                              "of 9.") and problem.endswith("cells, at most 1e7"), problem
 
 
 def _main(case: Path, *kind: str) -> subprocess.CompletedProcess[str]:
@@ -169,13 +176,14 @@ def test_command_line(tmp_path: Path) -> None:
 
 @pytest.mark.needs_build
 def test_collapse_allrun_refuses_zero_cells(tmp_path: Path) -> None:
-    """nz 0 in the collapse (a segmentation fault in blockMesh before): Allrun stops before
-    meshing, naming caseSettings and nz."""
+    """A cell size of 0 in the collapse (no cells: a segmentation fault in blockMesh once):
+    Allrun stops before meshing, naming caseSettings and dx."""
     case = copy_case(TUTORIALS / "columnCollapse", tmp_path / "columnCollapse")
-    set_case_setting(case, "nz", "0")
+    set_case_setting(case, "dx", "0")
     proc = run(["./Allrun"], cwd=case, check=False)
     assert proc.returncode == 1
-    assert "caseSettings: keyword 'nz' must be an integer in [1, 10000], got 0" in proc.stderr
+    assert "caseSettings: keyword 'dx' must be a finite number in [1e-6, 1e3] m, got 0" \
+        in proc.stderr
     assert not (case / "constant" / "polyMesh").exists()
 
 

@@ -20,8 +20,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import PROJECT_DIR, TUTORIALS, run
-from granular_validation import study
+from conftest import PROJECT_DIR, TUTORIALS, run, set_entry
+from granular_validation import collapse, study
 
 pytestmark = pytest.mark.needs_build
 
@@ -45,7 +45,11 @@ TIME_TOL = 1e-7
 
 def run_collapse(root: Path, name: str, progress_interval: str) -> Path:
     """The column collapse tutorial meshed, initialised and run with progressInterval set."""
-    case = study.prepare(TUTORIALS / "columnCollapse", root / name, {})
+    case = study.prepare(TUTORIALS / "columnCollapse", root / name, collapse.SMALL_SETTINGS)
+    # 0.1 s of the suite's collapse, written at 0.05 s (caseSettings' times are in units
+    # of sqrt(H0/g), and adjustableRunTime ends on a write time)
+    set_entry(case, "system/controlDict", "endTime", "0.1")
+    set_entry(case, "system/controlDict", "writeInterval", "0.05")
     path = case / "constant" / "granularProperties"
     path.write_text(path.read_text() + f"\nprogressInterval {progress_interval};\n")
     run(["granularInterFoam"], cwd=case, timeout=600)

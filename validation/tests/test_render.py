@@ -32,7 +32,7 @@ def collapse(tmp_path_factory: pytest.TempPathFactory) -> Path:
     case = copy_case(TUTORIALS / "columnCollapse", tmp_path_factory.mktemp("render") / "columnCollapse")
     for entry, value in (("endTime", END_TIME), ("writeInterval", WRITE_INTERVAL)):
         set_entry(case, "system/controlDict", entry, str(value))
-    for app in ("blockMesh", "setFields", "granularInterFoam"):
+    for app in ("./Allmesh", "setFields", "granularInterFoam"):
         run([app], cwd=case)
     return case
 
@@ -96,26 +96,26 @@ def test_picture_shows_grains_and_air(collapse: Path) -> None:
     assert image.shape[1::-1] == render.PRESETS["collapse"].window
     assert len(np.unique(image.reshape(-1, 3), axis=0)) > 50, "a blank picture"
     inside = box(image)
-    # The box is 4 w0 long and 2 w0 high (seen from -y: x to the right, z up)
-    assert inside.shape[1] / inside.shape[0] == pytest.approx(2.0, rel=0.02)
+    # The suite's box is 4 L0 long and 1.5 L0 high (seen from -y: x to the right, z up)
+    assert inside.shape[1] / inside.shape[0] == pytest.approx(4 / 1.5, rel=0.02)
     fraction, coloured = grain_fraction(inside)
     grains = coloured & (fraction > 0.5)
     columns = np.nonzero(grains.any(axis=0))[0] / inside.shape[1]
     rows = np.nonzero(grains.any(axis=1))[0] / inside.shape[0]
-    # The column, w0 wide and w0 high, has barely moved at END_TIME
+    # The column, L0 wide and L0 high, has barely moved at END_TIME
     assert columns.min() < 0.01 and 0.24 < columns.max() < 0.3
-    assert rows.max() > 0.99 and 0.45 < rows.min() < 0.52
-    # Its share of the box, 1/8, less what the velocity arrows cover
-    assert 0.10 < fraction[coloured].mean() < 0.13
+    assert rows.max() > 0.99 and 0.30 < rows.min() < 0.37
+    # Its share of the box, 1/6, less what the velocity arrows cover
+    assert 0.14 < fraction[coloured].mean() < 0.17
 
 
 def test_picture_at_rest_shows_the_column_share(collapse: Path, tmp_path: Path) -> None:
     """At t = 0 (no arrows) the pixels' mean phase fraction is the column's share of
-    the box, 1/8 (w0 x w0 in 4 w0 x 2 w0)."""
+    the box, 1/6 (L0 x L0 in 4 L0 x 1.5 L0)."""
     out = tmp_path / "rest.png"
     assert render.main([str(collapse), "--time", "0", "--out", str(out)]) == 0
     fraction, coloured = grain_fraction(box(read(out)))
-    assert fraction[coloured].mean() == pytest.approx(0.125, abs=0.005)
+    assert fraction[coloured].mean() == pytest.approx(1 / 6, abs=0.005)
 
 
 def test_animation_has_one_frame_per_written_time(collapse: Path, tmp_path: Path) -> None:

@@ -161,6 +161,21 @@ def test_check_case_refuses_bad_entry(tmp_path: Path, file: str, keyword: str, v
     assert f"'{keyword}'" in message and file in message, message[:2000]
 
 
+@pytest.mark.parametrize("entry,value", [
+    ("functions.runOut.writeInterval", "-1"), ("functions.runOut.writeInterval", "0"),
+    ("functions.runOut.writeInterval", "nan"), ("functions.runOut.executeInterval", "-2"),
+])
+def test_check_case_refuses_bad_function_interval(tmp_path: Path, entry: str, value: str) -> None:
+    """A function object's interval: a time > 0 for the run-time controls (-1 once stopped
+    the solver with a floating-point exception), whole steps >= 0 for timeStep."""
+    case = copy_case(TUTORIALS / "columnCollapse", tmp_path / "columnCollapse")
+    set_entry(case, "system/controlDict", entry, value)
+    returncode, out = check_case(case)
+    assert returncode == 1, out[-3000:]
+    message = out[out.index("FOAM FATAL IO ERROR"):]
+    assert f"'{entry.split('.')[-1]}'" in message and "controlDict" in message, message[:2000]
+
+
 def test_check_case_names_case_settings(tmp_path: Path) -> None:
     """A bad value that a dictionary takes from system/caseSettings ($maxDeltaT) names caseSettings."""
     case = copy_case(TUTORIALS / "columnCollapse", tmp_path / "columnCollapse")
@@ -208,19 +223,22 @@ SELECTIONS = [
      "GaussSeidel"),
     # PCG solves symmetric matrices only: U's is not
     ("columnCollapse", "system/fvSolution", "solver", "PBiCGStab", "PCG", "PBiCGStab"),
-    ("columnCollapse", "system/controlDict", "writeControl", "adjustableRunTime", "banana",
+    ("inclinedPlane", "system/controlDict", "writeControl", "adjustableRunTime", "banana",
      "adjustableRunTime"),
     ("columnCollapse", "system/controlDict", "startFrom", "latestTime", "banana", "firstTime"),
     ("columnCollapse", "system/controlDict", "stopAt", "endTime", "banana", "nextWrite"),
     ("columnCollapse", "system/controlDict", "timeFormat", "general", "banana", "scientific"),
-    ("columnCollapse", "system/controlDict", "writeFormat", "ascii", "banana", "binary"),
+    ("columnCollapse", "system/controlDict", "writeFormat", "binary", "banana", "ascii"),
     ("columnCollapse", "system/controlDict", "writeCompression", "off", "banana", "on/off"),
     ("columnCollapse", "system/controlDict", "application", "granularInterFoam", "banana",
      "granularInterFoam"),
-    # A function object's writeControl and type
-    ("columnCollapse", "system/controlDict", "writeControl", "timeStep", "banana", "writeTime"),
-    ("columnCollapse", "system/controlDict", "type", "fieldMinMax", "banana", "fieldMinMax"),
+    # A function object's executeControl and type
+    ("columnCollapse", "system/controlDict", "executeControl", "timeStep", "banana", "writeTime"),
+    ("columnCollapse", "system/controlDict", "type", "depositProfile", "banana", "depositProfile"),
     ("inclinedPlane", "system/controlDict", "setFormat", "csv", "banana", "csv"),
+    # A phase's viscosity model (OpenFOAM's message names neither keyword nor file)
+    ("columnCollapse", "constant/transportProperties", "transportModel", "muI", "banana",
+     "Newtonian"),
     ("inclinedPlane", "system/controlDict", "interpolationScheme", "cell", "banana",
      "cellPoint"),
 ]
@@ -258,7 +276,7 @@ ACCEPTED = {
     # Another program on PATH
     "application": ("system/controlDict", [(r"(?<=application)(\s+)granularInterFoam;",
                                             r"\1blockMesh;")]),
-    "writeTime": ("system/controlDict", [(r"(?<=writeControl)(\s+)timeStep;",
+    "writeTime": ("system/controlDict", [(r"(?<=executeControl)(\s+)timeStep;",
                                           r"\1writeTime;")]),
     # An absolute tolerance of 0 (as in many of OpenFOAM's tutorials) with a relTol > 0
     "tolerance-0": ("system/fvSolution", [(r"tolerance\s+1e-12;\s+relTol\s+0;",
@@ -268,8 +286,8 @@ ACCEPTED = {
                                               (r"\n\s*nLimiterIter\s+10;", "")]),
     # OpenFOAM reads writeInterval as a number and writes every label(writeInterval) steps
     "writeInterval-10.0": ("system/controlDict", [
-        (r"(?<=writeControl)(\s+)adjustableRunTime;", r"\1timeStep;"),
-        (r"(?<=writeInterval)(\s+)\$writeInterval;", r"\g<1>10.0;")]),
+        (r"^writeControl(\s+)adjustableRunTime;", r"writeControl\1timeStep;"),
+        (r"^writeInterval(\s+)#eval\{[^}]*\};", r"writeInterval\g<1>10.0;")]),
 }
 
 
@@ -327,15 +345,15 @@ def test_solver_runs_entries_openfoam_defaults_or_ignores(tutorial) -> None:
     that is no program (the solver never uses the entry; granularCheckCase
     checks it for the tutorials' Allrun).
     """
-    case = tutorial("columnCollapse", endTime="0.005", writeInterval="0.005")
+    case = tutorial("columnCollapse", endTime="0.05", writeInterval="0.05")
     substitute(case, "system/fvSolution", r"MULESCorr\s+yes;", "MULESCorr no;")
     substitute(case, "system/fvSolution", r"\n\s*nLimiterIter\s+10;", "")
     substitute(case, "system/fvSolution", r"tolerance\s+1e-12;\s+relTol\s+0;",
                "tolerance 0; relTol 0.01;")
-    substitute(case, "system/controlDict", r"(?<=writeControl)(\s+)adjustableRunTime;",
-               r"\1timeStep;")
-    substitute(case, "system/controlDict", r"(?<=writeInterval)(\s+)\$writeInterval;",
-               r"\g<1>10.0;")
+    substitute(case, "system/controlDict", r"^writeControl(\s+)adjustableRunTime;",
+               r"writeControl\1timeStep;")
+    substitute(case, "system/controlDict", r"^writeInterval(\s+)#eval\{[^}]*\};",
+               r"writeInterval\g<1>10.0;")
     set_word(case, "system/controlDict", "application", "granularInterFoam", "banana")
     proc = run(["granularInterFoam"], cwd=case, check=False, timeout=600)
     out = proc.stdout + proc.stderr

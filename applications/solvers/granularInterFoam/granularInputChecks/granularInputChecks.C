@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "granularInputChecks.H"
+#include "viscosityModel.H"
 #include "granularControls.H"
 #include "granularInput.H"
 #include "IFstream.H"
@@ -803,16 +804,20 @@ Foam::word Foam::granularInputChecks::checkTransportProperties
             granularInput::range(0, false, 1e5, true)
         );
 
-        const entry* model =
-            phaseDict.findEntry("transportModel", keyType::LITERAL);
-
-        if
+        // OpenFOAM's message on an unknown model names the word, not the
+        // keyword or the file
+        const auto* models = viscosityModel::dictionaryConstructorTablePtr_;
+        const word model
         (
-            model && !model->isDict()
-         && model->stream().size() == 1
-         && model->stream()[0].isWord()
-         && model->stream()[0].wordToken() == "Newtonian"
-        )
+            getChoice
+            (
+                phaseDict, "transportModel",
+                "viscosity model of phase " + phase,
+                models ? models->sortedToc() : wordList()
+            )
+        );
+
+        if (model == "Newtonian")
         {
             // Water 1e-6, air 1.5e-5, glycerol 1e-3: a viscosity far above
             // these has no meaning for the ambient fluid and overflows

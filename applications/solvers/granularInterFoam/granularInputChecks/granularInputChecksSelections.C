@@ -277,17 +277,50 @@ void Foam::granularInputChecks::checkFunctions(const dictionary& controlDict)
         }
         const word type(getChoice(fo, "type", typeMeaning, types));
 
-        getChoiceOrDefault
-        (
-            fo, "writeControl", "when function object " + name + " writes",
-            timeControls, "timeStep"
-        );
-        getChoiceOrDefault
-        (
-            fo, "executeControl",
-            "when function object " + name + " executes",
-            timeControls, "timeStep"
-        );
+        // Each control's interval: whole steps (timeControl reads a label;
+        // 0 and 1 mean every step), or a time it divides by
+        for (const word prefix : {"write", "execute"})
+        {
+            const word control
+            (
+                getChoiceOrDefault
+                (
+                    fo, prefix + "Control",
+                    "when function object " + name + " "
+                  + (prefix == "write" ? "writes" : "executes"),
+                    timeControls, "timeStep"
+                )
+            );
+            const word intervalKey(prefix + "Interval");
+            if
+            (
+                control == "timeStep" || control == "writeTime"
+             || control == "outputTime"
+            )
+            {
+                getLabelOrDefault
+                (
+                    fo, intervalKey,
+                    "steps or writes between " + prefix + "s of " + name
+                  + " (0 and 1: every one)",
+                    0, 1000000, 0
+                );
+            }
+            else if
+            (
+                control == "runTime" || control == "adjustableRunTime"
+             || control == "adjustable" || control == "clockTime"
+             || control == "cpuTime"
+            )
+            {
+                granularInput::get
+                (
+                    fo, intervalKey, dimTime,
+                    "time between " + prefix + "s of " + name,
+                    granularInput::range(0, false, 1e6, true)
+                );
+            }
+        }
 
         // A set writer and interpolation are looked up at the first write
         if (type == "sets")

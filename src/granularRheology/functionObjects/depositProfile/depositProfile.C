@@ -1,0 +1,307 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+\*---------------------------------------------------------------------------*/
+
+#include "depositProfile.H"
+#include "granularInput.H"
+#include "uniformDimensionedFields.H"
+#include "OFstream.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(depositProfile, 0);
+    addToRunTimeSelectionTable(functionObject, depositProfile, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::depositProfile::setBins()
+{
+    const vectorField& C = mesh_.C().primitiveField();
+
+    cellBin_.setSize(C.size());
+    forAll(C, celli)
+    {
+        const scalar s = ((C[celli] - origin_) & direction_)/binWidth_;
+        const label bin = (s >= 0 ? label(s) : -1);
+        cellBin_[celli] = (bin < nBins_ ? bin : -1);
+    }
+}
+
+
+Foam::scalarField Foam::functionObjects::depositProfile::thickness() const
+{
+    const volScalarField& alpha = lookupObject<volScalarField>(alphaName_);
+    const scalarField& V = mesh_.V().field();
+
+    scalarField h(nBins_, Zero);
+    forAll(cellBin_, celli)
+    {
+        if (cellBin_[celli] >= 0)
+        {
+            h[cellBin_[celli]] += alpha[celli]*V[celli];
+        }
+    }
+    Pstream::listCombineGather(h, plusEqOp<scalar>());
+    Pstream::listCombineScatter(h);
+
+    return h/(binWidth_*width_);
+}
+
+
+Foam::scalar Foam::functionObjects::depositProfile::front
+(
+    const scalarField& h
+) const
+{
+    label last = -1;
+    forAll(h, i)
+    {
+        if (h[i] > frontThickness_)
+        {
+            last = i;
+        }
+    }
+    if (last < 0)
+    {
+        return 0;
+    }
+    if (last == nBins_ - 1)
+    {
+        return nBins_*binWidth_;
+    }
+
+    // h falls from above frontThickness at bin last to at most it at the
+    // next bin: the crossing between their centres
+    const scalar f =
+        (h[last] - frontThickness_)/max(h[last] - h[last + 1], VSMALL);
+    return (last + 0.5 + f)*binWidth_;
+}
+
+
+void Foam::functionObjects::depositProfile::writeFileHeader(Ostream& os)
+{
+    writeHeader(os, "Deposit profile of " + alphaName_);
+    writeHeaderValue(os, "origin", origin_);
+    writeHeaderValue(os, "direction", direction_);
+    writeHeaderValue(os, "binWidth", binWidth_);
+    writeHeaderValue(os, "bins", nBins_);
+    writeHeaderValue(os, "frontThickness", frontThickness_);
+    writeHeaderValue(os, "width", width_);
+    writeCommented(os, "Time");
+    writeTabbed(os, "volume");
+    writeTabbed(os, "front");
+    writeTabbed(os, "heightAtOrigin");
+    writeTabbed(os, "maxHeight");
+    os  << endl;
+}
+
+
+void Foam::functionObjects::depositProfile::writeProfilesHeader(Ostream& os)
+{
+    writeHeader(os, "Thickness profiles of " + alphaName_);
+    writeHeaderValue(os, "origin", origin_);
+    writeHeaderValue(os, "direction", direction_);
+    os  << "# x";
+    for (label i = 0; i < nBins_; ++i)
+    {
+        os  << tab << (i + 0.5)*binWidth_;
+    }
+    os  << nl;
+    writeCommented(os, "Time");
+    os  << tab << "h at each x" << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::depositProfile::depositProfile
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, typeName, dict),
+    alphaName_("alpha.grains"),
+    origin_(Zero),
+    direction_(1, 0, 0),
+    binWidth_(1),
+    nBins_(1),
+    frontThickness_(0),
+    cellBin_(),
+    width_(1),
+    profilesFilePtr_()
+{
+    read(dict);
+    writeFileHeader(file());
+    profilesFilePtr_ = createFile("profiles");
+    if (profilesFilePtr_.valid())
+    {
+        writeProfilesHeader(profilesFilePtr_());
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::depositProfile::read(const dictionary& dict)
+{
+    if (!fvMeshFunctionObject::read(dict) || !writeFile::read(dict))
+    {
+        return false;
+    }
+
+    granularInput::checkKeywords
+    (
+        dict,
+        {
+            "type", "libs", "region", "enabled", "log", "timeStart",
+            "timeEnd", "executeControl", "executeInterval", "writeControl",
+            "writeInterval", "writePrecision", "writeToFile", "useUserTime",
+            "alpha", "origin", "direction", "binWidth", "length",
+            "frontThickness"
+        }
+    );
+
+    alphaName_ = dict.getOrDefault<word>("alpha", "alpha.grains");
+    origin_ = dict.get<point>("origin");
+
+    // Gravity of the solver, else of the case's constant/g
+    vector gravity(Zero);
+    if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
+    {
+        gravity = mesh_.lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    else
+    {
+        const uniformDimensionedVectorField g
+        (
+            IOobject
+            (
+                "g",
+                mesh_.time().constant(),
+                mesh_,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        gravity = g.value();
+    }
+    if (mag(gravity) < VSMALL)
+    {
+        granularInput::fail
+        (
+            dict, "direction",
+            "the profile is along a base normal to gravity, and constant/g"
+            " is zero"
+        );
+    }
+    const vector down(gravity/mag(gravity));
+
+    const vector direction(dict.get<vector>("direction"));
+    if (mag(direction) < VSMALL || mag(direction/mag(direction) & down) > 1e-6)
+    {
+        granularInput::fail
+        (
+            dict, "direction",
+            "the axis of the profile must be a non-zero vector normal to"
+            " gravity (constant/g)"
+        );
+    }
+    direction_ = direction/mag(direction);
+
+    binWidth_ = granularInput::get
+    (
+        dict, "binWidth", dimLength, "bin width of the profile",
+        granularInput::range::between(0, 1e3, false, true)
+    );
+    const scalar length = granularInput::get
+    (
+        dict, "length", dimLength, "length of the profile's axis",
+        granularInput::range::between(binWidth_, 1e3, true, true)
+    );
+    if (length/binWidth_ > 1e7)
+    {
+        granularInput::fail
+        (
+            dict, "binWidth",
+            "length/binWidth gives more than 1e7 bins"
+        );
+    }
+    // A length that is a whole number of bins up to rounding gives that
+    // number of bins
+    nBins_ = label(std::ceil(length/binWidth_ - 1e-6));
+
+    frontThickness_ = granularInput::get
+    (
+        dict, "frontThickness", dimLength,
+        "thinnest layer counted as the pile at its front",
+        granularInput::range::between(0, 1e3, false, true)
+    );
+
+    const vector across(direction_ ^ down);
+    const scalarField s(mesh_.points() & across);
+    width_ = gMax(s) - gMin(s);
+
+    setBins();
+
+    return true;
+}
+
+
+bool Foam::functionObjects::depositProfile::execute()
+{
+    const scalarField h(thickness());
+    const volScalarField& alpha = lookupObject<volScalarField>(alphaName_);
+    const scalar volume = gSum(alpha.primitiveField()*mesh_.V().field());
+
+    if (Pstream::master())
+    {
+        OFstream& os = file();
+        writeCurrentTime(os);
+        os  << tab << volume
+            << tab << front(h)
+            << tab << h[0]
+            << tab << max(h)
+            << endl;
+    }
+
+    return true;
+}
+
+
+bool Foam::functionObjects::depositProfile::write()
+{
+    const scalarField h(thickness());
+
+    if (profilesFilePtr_.valid())
+    {
+        OFstream& os = profilesFilePtr_();
+        writeCurrentTime(os);
+        for (const scalar hi : h)
+        {
+            os  << tab << hi;
+        }
+        os  << endl;
+    }
+
+    return true;
+}
+
+
+// ************************************************************************* //

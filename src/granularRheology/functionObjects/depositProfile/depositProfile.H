@@ -1,0 +1,195 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+Class
+    Foam::functionObjects::depositProfile
+
+Group
+    grpFieldFunctionObjects
+
+Description
+    The thickness profile of a granular pile or flowing layer along a
+    horizontal axis, its front and its height at the origin, for collapses,
+    avalanches and dam breaks.
+
+    The axis starts at origin along direction (normal to gravity) and is cut
+    into bins of width binWidth. The thickness of the grains in bin i is
+
+        h_i = sum over the cells whose centre is in bin i of alpha V
+              / (binWidth W),
+
+    W the mesh's extent across the axis and gravity (the depth of a 2D mesh,
+    the width of a channel, where h is the width-averaged thickness). For a
+    pile without voids (alpha 0 or 1 but at its surface) h is the height of
+    its free surface above the base.
+
+    The front is where h last falls below frontThickness, interpolated
+    linearly between bin centres: a film thinner than frontThickness (one or
+    two cells of the grains a continuum model leaves behind) does not count.
+    Lagrée, Staron & Popinet (JFM 2011) take 2 d; a front beyond the last
+    bin is reported as the axis length.
+
+    Each execution (executeControl) appends to
+    postProcessing/<name>/<startTime>/depositProfile.dat the time, the
+    granular volume sum(alpha V), the front, the height at the origin (the
+    first bin's h) and the largest h. Each write (writeControl) appends the
+    profile to postProcessing/<name>/<startTime>/profiles.dat: a line of the
+    time and the thickness of every bin, the bin centres in its header.
+
+    The bins are exact for a mesh whose cells are aligned with them (a
+    blockMesh box with binWidth its cell size, origin a cell face); on
+    another mesh each cell counts whole in the bin of its centre.
+
+Usage
+    In system/controlDict functions:
+    \verbatim
+    runOut
+    {
+        type            depositProfile;
+        libs            ("libgranularRheology.so");
+        alpha           alpha.grains;   // optional, default alpha.grains
+        origin          (0 0 0);        // start of the axis [m]
+        direction       (1 0 0);        // along the base, normal to g
+        binWidth        0.002;          // [m], (0, 1e3]
+        length          0.5;            // axis length [m], [binWidth, 1e3]
+        frontThickness  0.01;           // [m], (0, 1e3]
+        executeControl  timeStep;       // the time series every step
+        writeControl    writeTime;      // the profile with the fields
+    }
+    \endverbatim
+    Any other keyword is an error naming the closest known one. Gravity is
+    the case's constant/g.
+
+    The collapse tutorial (tutorials/granularInterFoam/columnCollapse) and
+    validation/tests/test_collapse.py use it.
+
+SourceFiles
+    depositProfile.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_depositProfile_H
+#define functionObjects_depositProfile_H
+
+#include "fvMeshFunctionObject.H"
+#include "writeFile.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class depositProfile Declaration
+\*---------------------------------------------------------------------------*/
+
+class depositProfile
+:
+    public fvMeshFunctionObject,
+    public writeFile
+{
+    // Private data
+
+        //- Name of the granular phase fraction field
+        word alphaName_;
+
+        //- Start of the axis
+        point origin_;
+
+        //- Unit vector along the axis
+        vector direction_;
+
+        //- Width of a bin
+        scalar binWidth_;
+
+        //- Number of bins
+        label nBins_;
+
+        //- Thinnest layer that counts as the pile
+        scalar frontThickness_;
+
+        //- Bin of each cell, -1 outside the axis
+        labelList cellBin_;
+
+        //- Extent of the mesh across the axis and gravity
+        scalar width_;
+
+        //- The profiles, one line per write (master only)
+        autoPtr<OFstream> profilesFilePtr_;
+
+
+    // Private Member Functions
+
+        //- Bin each cell and measure the width (after read)
+        void setBins();
+
+        //- The thickness in each bin, on every rank
+        scalarField thickness() const;
+
+        //- Where the thickness h last exceeds frontThickness
+        scalar front(const scalarField& h) const;
+
+        //- Header of the time series
+        virtual void writeFileHeader(Ostream& os);
+
+        //- Header of the profiles: the bin centres
+        void writeProfilesHeader(Ostream& os);
+
+        //- No copy construct
+        depositProfile(const depositProfile&) = delete;
+
+        //- No copy assignment
+        void operator=(const depositProfile&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("depositProfile");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        depositProfile
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~depositProfile() = default;
+
+
+    // Member Functions
+
+        //- Read and check the settings
+        virtual bool read(const dictionary& dict) override;
+
+        //- Append the time series line
+        virtual bool execute() override;
+
+        //- Write the profile
+        virtual bool write() override;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
