@@ -56,6 +56,10 @@ DEPOSIT_ALPHA = 0.5
 #: When the arrest is judged: L∞ at the end against L at this t*
 ARREST_FROM = 4.0
 
+#: The end time t* from which a run's deposit is judged (its endTime, to the rounding of
+#: the 8 digits of the time names)
+DEPOSIT_END = 6.0 * (1 - 1e-4)
+
 
 @dataclass(frozen=True)
 class Deposit:
@@ -249,6 +253,38 @@ def read_profiles(case: str | Path, name: str = "runOut") -> dict[float, tuple[n
     return profiles
 
 
+def front(x: np.ndarray, h: np.ndarray, thickness: float) -> float:
+    """Where h last falls below ``thickness``, linear between bin centres (as
+    depositProfile): 0 if h never exceeds it."""
+    above = np.nonzero(h > thickness)[0]
+    if not above.size:
+        return 0.0
+    i = int(above[-1])
+    if i == h.size - 1:
+        return float(x[i] + 0.5 * (x[1] - x[0]))
+    return float(x[i] + (x[i + 1] - x[i]) * (h[i] - thickness) / (h[i] - h[i + 1]))
+
+
+def pile_front(x: np.ndarray, h: np.ndarray, thickness: float) -> float:
+    """The end of the pile that is thicker than ``thickness`` from the axis on: where h
+    first falls below it (linear between bin centres). Unlike :func:`front`, grains
+    thrown ahead and gathered against the far wall do not count."""
+    below = np.nonzero(h <= thickness)[0]
+    if not below.size:
+        return float(x[-1] + 0.5 * (x[1] - x[0]))
+    i = int(below[0])
+    if i == 0:
+        return 0.0
+    return float(x[i - 1] + (x[i] - x[i - 1]) * (h[i - 1] - thickness) / (h[i - 1] - h[i]))
+
+
+def film_free_thickness(d: float, dx: float) -> float:
+    """The front's thickness on any mesh: 2 d (Lagrée et al. 2011), but at least 1.5
+    cells, so that a film of one cell, which cells coarser than d leave at the front and
+    against the far wall, does not count."""
+    return max(2.0 * d, 1.5 * dx)
+
+
 @dataclass(frozen=True)
 class FieldSummary:
     """What the written fields say: alpha's bounds over all written times, and at the
@@ -288,6 +324,7 @@ class CollapseResult:
     a: float
     dx_over_d: float
     end: float
+    #: The pile's front (:func:`pile_front`, 2 d) at the end and at t* = ARREST_FROM
     runout: float
     height: float
     runout_at_arrest_start: float
@@ -299,12 +336,15 @@ def evaluate(run: CollapseRun) -> CollapseResult:
     """The deposit, its arrest and the conservation numbers of ``run``."""
     volume = run.history["volume"].to_numpy()
     settings = read_case_settings(run.case)
+    thickness = 2 * run.d / run.L0
+    final = run.profiles[max(run.profiles)]
+    arrest = run.profile_at(ARREST_FROM)
     return CollapseResult(
         a=run.a, dx_over_d=float(settings["dx"]) / run.d, end=run.end,
-        runout=float(run.history["front"].iloc[-1]),
+        runout=pile_front(final["x"].to_numpy(), final["h"].to_numpy(), thickness),
         height=float(run.history["height"].iloc[-1]),
-        runout_at_arrest_start=run.at(ARREST_FROM, "front") if run.end >= ARREST_FROM
-        else math.nan,
+        runout_at_arrest_start=pile_front(arrest["x"].to_numpy(), arrest["h"].to_numpy(),
+                                          thickness) if run.end >= ARREST_FROM else math.nan,
         volume_change=float(np.max(np.abs(volume - volume[0])) / volume[0]),
         fields=field_summary(run))
 
@@ -329,7 +369,7 @@ def checks(run: CollapseRun, result: CollapseResult) -> list[report.Check]:
            report.Check("alpha above 1 (largest excess)", max(result.fields.alpha_max - 1, 0.0),
                         ALPHA_TOLERANCE)]
     ref = reference_aspect_ratio(run.a)
-    if ref is not None and result.end >= 6:
+    if ref is not None and result.end >= DEPOSIT_END:
         deposit = DISCRETE_DEPOSITS[ref]
         out += [report.Check(f"L_inf/L0 against the discrete {deposit.runout:g} (relative)",
                              result.runout / deposit.runout - 1, RUNOUT_TOLERANCE),
@@ -343,7 +383,7 @@ def checks(run: CollapseRun, result: CollapseResult) -> list[report.Check]:
                                  row["height error"], HISTORY_HEIGHT_TOLERANCE),
                     report.Check(f"x_f at t* = {row['t*']:g} against the discrete (relative)",
                                  row["front error"], HISTORY_FRONT_TOLERANCE)]
-    if result.end >= 6:
+    if result.end >= DEPOSIT_END:
         out += [report.Check(f"relative change of the run-out from t* = {ARREST_FROM:g} to "
                              f"{result.end:.3g}",
                              result.runout / result.runout_at_arrest_start - 1, ARREST_TOLERANCE),

@@ -109,13 +109,20 @@ def summarise(cases: list[Path]) -> pd.DataFrame:
         result = collapse.evaluate(run)
         settings = read_case_settings(case)
         ref = collapse.reference_aspect_ratio(run.a)
+        # For the scaling, the pile's front where it is thicker than 2 d and 1.5 cells: the
+        # coarse scaling runs leave a film of one cell thicker than 2 d (the acceptance's
+        # numbers, and those of the other runs, are at 2 d)
+        thickness = collapse.film_free_thickness(run.d, float(settings["dx"])) / run.L0
+        final = run.profiles[max(run.profiles)]
+        film_free = collapse.pile_front(final["x"].to_numpy(), final["h"].to_numpy(), thickness)
         rows.append({
             "run": case.name, "a": run.a, "d/L0": run.d / run.L0,
             "dx/d": result.dx_over_d, "etaMax": float(settings["etaMax"]),
             "regularisation": settings["regularisation"],
             "frictionLaw": settings["frictionLaw"], "t* end": result.end,
             "L_inf/L0": result.runout, "H_inf/L0": result.height,
-            "(L_inf-L0)/L0": result.runout - 1.0,
+            "L_inf/L0 (2 d, 1.5 cells)": film_free,
+            "(L_inf-L0)/L0": film_free - 1.0,
             "run-out change t*=4 to end": result.runout / result.runout_at_arrest_start - 1,
             "median speed [sqrt(g L0)]": result.fields.median_speed,
             "volume change": result.volume_change,
@@ -148,11 +155,18 @@ def write_summary(out: Path, table: pd.DataFrame, wall: float | None) -> None:
         n, c = scaling_fit(table)
         discrete = pd.DataFrame([{"a": a, "runout": dep.runout - 1}
                                  for a, dep in collapse.DISCRETE_DEPOSITS.items()])
+        # The finest run of each discrete aspect ratio (the cap's reference value)
+        resolved = (table[~table["run"].str.startswith("scaling_") & (table["etaMax"] == 10)
+                          & (table["regularisation"] == "cap")
+                          & (table["frictionLaw"] == "JopPouliquen")]
+                    .sort_values("dx/d").groupby("a", as_index=False).first())
         figures.append(plots.plot_collapse_scaling(
             scaling["a"].to_numpy(), scaling["(L_inf-L0)/L0"].to_numpy(),
             discrete["a"].to_numpy(), discrete["runout"].to_numpy(), lube_runout,
             out / "collapse_scaling.png", fit=(n, c),
-            title="Run-out of 2D collapses against the aspect ratio"))
+            title="Run-out of 2D collapses against the aspect ratio",
+            resolved=(resolved["a"].to_numpy(), resolved["(L_inf-L0)/L0"].to_numpy()),
+            label=f"granularInterFoam, cells of L0/{SCALING_CELLS_PER_L0}"))
         notes.append(f"Scaling (a > {LUBE_BREAK:g}): (L_inf - L0)/L0 = {c:.3g} a^{n:.3f}; Lube "
                      "et al. (2005): 1.9 a^(2/3) in quasi-2D channels (side-wall friction, "
                      "another material): compare the exponent, not the prefactor.")

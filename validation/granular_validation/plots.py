@@ -702,15 +702,20 @@ def plot_collapse_snapshots(snapshots: Sequence[tuple[float, np.ndarray, np.ndar
 def plot_collapse_scaling(a: npt.ArrayLike, runout: npt.ArrayLike, a_discrete: npt.ArrayLike,
                           runout_discrete: npt.ArrayLike,
                           law: Callable[[np.ndarray], npt.ArrayLike], path: PathLike,
-                          fit: tuple[float, float] | None = None, title: str = "") -> Path:
-    """(L_inf - L0)/L0 against a on log-log axes: the runs, the discrete points (black
-    squares), an experimental law (grey line) and the runs' power-law fit (n, c) of
-    c a^n (dashed)."""
+                          fit: tuple[float, float] | None = None, title: str = "",
+                          resolved: Series | None = None, label: str = "granularInterFoam (2D)",
+                          ) -> Path:
+    """(L_inf - L0)/L0 against a on log-log axes: the runs (hollow), the better resolved
+    runs ``resolved`` (a, run-out; filled), the discrete points (open black squares), an
+    experimental law (grey line) and the runs' power-law fit (n, c) of c a^n (dashed)."""
     fig, (ax,) = _figure(width=5.5, height=4.2)
     a = np.asarray(a, dtype=float)
-    ax.loglog(a, np.asarray(runout, dtype=float), "o", color=_colour(0),
-              label="granularInterFoam (2D)")
-    ax.loglog(a_discrete, runout_discrete, "s", color="black",
+    ax.loglog(a, np.asarray(runout, dtype=float), "o", mfc="none", color=_colour(0),
+              label=label)
+    if resolved is not None:
+        ax.loglog(np.asarray(resolved[0], dtype=float), np.asarray(resolved[1], dtype=float),
+                  "o", color=_colour(1), label="granularInterFoam, cells of 0.7-1.4 d")
+    ax.loglog(a_discrete, runout_discrete, "s", mfc="none", ms=10, color="black",
               label="discrete 2D (Lagrée et al. 2011)")
     grid = np.geomspace(min(a.min(), 0.5), max(a.max(), 10.0), 200)
     ax.loglog(grid, law(grid), "-", color="0.5", label="quasi-2D experiments (Lube et al. 2005)")
