@@ -15,8 +15,10 @@ per core) and evaluates each with :mod:`granular_validation.collapse`:
 - ``scaling``: a = 0.5 to 10 at d/L0 = 0.0215 on cells of L0/12, (L_inf - L0)/L0
   against a beside the discrete points and the quasi-2D laws of Lube et al. (PRE 2005).
 
-Writes ``OUT/collapse_study.csv``, ``collapse_study.md`` and the figures (PNG and PDF);
-``--resummarise OUT`` evaluates the cases of an earlier study again.
+Writes ``OUT/collapse_study.csv``, ``collapse_study.md``, ``checks.csv`` (the mesh within
+:data:`MESH_TOLERANCE`, the creep about as 1/etaMax) and the figures (PNG and PDF), and
+exits 1 when a check fails; ``--resummarise OUT`` evaluates the cases of an earlier study
+again.
 """
 
 from __future__ import annotations
@@ -144,6 +146,39 @@ def scaling_fit(table: pd.DataFrame) -> tuple[float, float]:
     return float(n), float(math.exp(log_c))
 
 
+#: Largest change of L_inf and H_inf from 1.4 d to 0.7 d cells (issue's mesh criterion)
+MESH_TOLERANCE = 0.02
+
+#: The ratio of the deposits' median speeds at caps 10 and 100 about as 1/etaMax: 10
+#: within a factor 2
+CREEP_RATIO_RANGE = (5.0, 20.0)
+
+
+def study_checks(table: pd.DataFrame) -> list[report.Check]:
+    """The study's own acceptance, for the runs it has: the mesh (1.4 d against 0.7 d at
+    the same a, the default cap and models) and the creep against the cap."""
+    base = table[(table["etaMax"] == 10) & (table["regularisation"] == "cap")
+                 & (table["frictionLaw"] == "JopPouliquen") & ~table["run"].str.startswith("scaling_")]
+    checks = []
+    for a, runs in base.groupby("a"):
+        coarse = runs[(runs["dx/d"] > 1.2) & (runs["dx/d"] < 1.6)]
+        fine = runs[runs["dx/d"] < 0.8]
+        if len(coarse) and len(fine):
+            for column in ("L_inf/L0", "H_inf/L0"):
+                change = fine[column].iloc[0] / coarse[column].iloc[0] - 1
+                checks.append(report.Check(f"a = {a:g}: {column} from 1.4 d to 0.7 d (relative)",
+                                           change, MESH_TOLERANCE))
+    capped = table[table["run"].str.startswith("a6.26_dx1.4d")]
+    low, high = capped[capped["etaMax"] == 10], capped[capped["etaMax"] == 100]
+    if len(low) and len(high):
+        ratio = low["median speed [sqrt(g L0)]"].iloc[0] / high["median speed [sqrt(g L0)]"].iloc[0]
+        checks.append(report.Check(
+            f"a = 6.26: median speed at etaMax 10 over that at 100 = {ratio:.3g}, in "
+            f"[{CREEP_RATIO_RANGE[0]:g}, {CREEP_RATIO_RANGE[1]:g}]",
+            bool(CREEP_RATIO_RANGE[0] <= ratio <= CREEP_RATIO_RANGE[1])))
+    return checks
+
+
 def write_summary(out: Path, table: pd.DataFrame, wall: float | None) -> None:
     from . import plots
 
@@ -172,9 +207,11 @@ def write_summary(out: Path, table: pd.DataFrame, wall: float | None) -> None:
                      "another material): compare the exponent, not the prefactor.")
     if wall is not None:
         notes.append(f"Wall time of the study: {wall:.0f} s on 2 cores (one serial run per core).")
+    checks = study_checks(table)
     report.write_markdown_report(
         out / "collapse_study.md", "Column collapse: aspect ratio, mesh, cap and model",
-        tables=[("Runs (lengths in L0, speed in sqrt(g L0))", table)],
+        tables=[("Runs (lengths in L0, speed in sqrt(g L0))", table),
+                ("Acceptance of the study", report.checks_table(checks))],
         figures=[(p.stem, p.name) for p in figures], notes=notes, float_format="{:.4g}")
 
 
@@ -199,7 +236,7 @@ def main(argv: list[str] | None = None) -> int:
     write_summary(out, table, wall)
     print(report.markdown_table(table[["run", "a", "dx/d", "L_inf/L0", "H_inf/L0",
                                        "median speed [sqrt(g L0)]"]]))
-    return 0
+    return report.conclude(study_checks(table), out)
 
 
 if __name__ == "__main__":

@@ -233,3 +233,25 @@ def test_deposit_at_a_half_against_discrete(tmp_path: Path) -> None:
     checks = (case / "validation" / "checks.csv").read_text()
     assert "NO" not in checks and "L_inf/L0 against the discrete" in checks, checks
     assert (case / "validation" / "deposit.png").is_file()
+
+
+def test_study_checks_mesh_and_creep() -> None:
+    """The study's acceptance: 1.4 d against 0.7 d within 2 %, the creep about as 1/etaMax;
+    a 3 % mesh change or a creep that ignores the cap fails."""
+    import pandas as pd
+
+    from granular_validation import collapse_study
+
+    def table(fine_runout: float, creep_ratio: float) -> pd.DataFrame:
+        rows = [("a1.42_dx0.7d", 1.42, 0.7, 10, fine_runout, 0.757, 9e-4),
+                ("a1.42_dx1.4d", 1.42, 1.4, 10, 4.0, 0.755, 9e-4),
+                ("a6.26_dx1.4d", 6.26, 1.44, 10, 12.2, 1.23, 1.3e-3),
+                ("a6.26_dx1.4d_etaMax100", 6.26, 1.44, 100, 12.2, 1.28, 1.3e-3 / creep_ratio)]
+        return pd.DataFrame([{"run": r, "a": a, "dx/d": dx, "etaMax": eta,
+                              "regularisation": "cap", "frictionLaw": "JopPouliquen",
+                              "L_inf/L0": L, "H_inf/L0": H, "median speed [sqrt(g L0)]": u}
+                             for r, a, dx, eta, L, H, u in rows])
+
+    assert all(c.passed for c in collapse_study.study_checks(table(4.04, 9.8)))
+    failed = [c.name for c in collapse_study.study_checks(table(4.12, 1.0)) if not c.passed]
+    assert len(failed) == 2 and "L_inf/L0 from 1.4 d to 0.7 d" in failed[0], failed

@@ -28,8 +28,9 @@ Description
     its free surface above the base.
 
     The front is where h last falls below frontThickness, interpolated
-    linearly between bin centres: a film thinner than frontThickness (one or
-    two cells of the grains a continuum model leaves behind) does not count.
+    linearly between bin centres: a film thinner than frontThickness (the
+    grains a continuum model leaves behind, a cell or two on cells finer than
+    frontThickness/2) does not count.
     Lagrée, Staron & Popinet (JFM 2011) take 2 d; a front beyond the last
     bin is reported as the axis length.
 
