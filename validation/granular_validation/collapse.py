@@ -228,10 +228,11 @@ def read_run(case: str | Path) -> CollapseRun:
 def read_profiles(case: str | Path, name: str = "runOut") -> dict[float, tuple[np.ndarray, np.ndarray]]:
     """The h(x) profiles of a depositProfile function object over restarts: time [s] to
     (bin centres x, thickness h) [m], a later run's lines replacing the earlier ones from
-    its start."""
+    its start (the newer file of a second start from the same time:
+    :func:`foamio.restart_file`)."""
     base = Path(case) / "postProcessing" / name
-    paths = [base / t / "profiles.dat" for t in foamio.time_dirs(base)
-             if (base / t / "profiles.dat").is_file()]
+    paths = [p for p in (foamio.restart_file(base / t, "profiles.dat")
+                         for t in foamio.time_dirs(base)) if p is not None]
     if not paths:
         raise foamio.FoamOutputError(f"{base}: no profiles.dat in any time folder")
     profiles: dict[float, tuple[np.ndarray, np.ndarray]] = {}

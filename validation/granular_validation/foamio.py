@@ -48,7 +48,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "FoamOutputError", "time_dirs", "latest_time", "read_sets", "read_all_sets",
-    "read_dat", "read_time_series", "read_internal_field", "read_patch_field",
+    "read_dat", "restart_file", "read_time_series", "read_internal_field", "read_patch_field",
     "alpha_extremes",
 ]
 
@@ -459,16 +459,34 @@ def read_dat(path: PathLike, allow_empty: bool = False) -> pd.DataFrame:
     return _check_finite(pd.DataFrame(data), path)
 
 
+def restart_file(folder: PathLike, file_name: str) -> Path | None:
+    """The function-object file ``file_name`` of one start-time folder, None if absent.
+
+    A run that restarts from a time whose folder already holds the file (an earlier run
+    from the same time) gets ``<stem>_<time><suffix>`` from OpenFOAM's writeFile: that
+    newer file is the one taken.
+    """
+    folder = Path(folder)
+    plain = folder / file_name
+    stem, suffix = Path(file_name).stem, Path(file_name).suffix
+    newer = folder / f"{stem}_{folder.name}{suffix}"
+    if newer.is_file():
+        return newer
+    return plain if plain.is_file() else None
+
+
 def read_time_series(case: PathLike, function_object: str, file_name: str) -> pd.DataFrame:
     """Concatenate ``postProcessing/<function_object>/<startTime>/<file_name>`` over restarts.
 
-    Files are taken in increasing start time; where a later run overlaps an earlier one,
-    the earlier rows at or after the later file's first time are dropped (the later run
-    wins).  The time column is the first column.  Raises :class:`FoamOutputError` if no
-    file exists, the columns differ between restarts, or times decrease.
+    Files are taken in increasing start time (in a folder, the newer file of a second
+    start from the same time: :func:`restart_file`); where a later run overlaps an earlier
+    one, the earlier rows at or after the later file's first time are dropped (the later
+    run wins).  The time column is the first column.  Raises :class:`FoamOutputError` if
+    no file exists, the columns differ between restarts, or times decrease.
     """
     base = _post_processing_dir(case, function_object)
-    paths = [base / t / file_name for t in time_dirs(base) if (base / t / file_name).is_file()]
+    paths = [p for p in (restart_file(base / t, file_name) for t in time_dirs(base))
+             if p is not None]
     if not paths:
         raise FoamOutputError(f"no {file_name} in any time folder of {base}")
     # a restart that wrote only its header (crash at start-up) contributes nothing

@@ -226,6 +226,19 @@ def test_read_time_series_concatenates_restarts(tmp_path):
     assert isinstance(df.index, pd.RangeIndex)
 
 
+def test_read_time_series_takes_a_second_start_from_the_same_time(tmp_path):
+    """A second run from t = 0.5 finds 0.5/volFieldValue.dat and writes
+    volFieldValue_0.5.dat (OpenFOAM's writeFile): its rows replace the first attempt's."""
+    base = tmp_path / "postProcessing" / "fieldAverages"
+    write(base / "0" / "volFieldValue.dat", dat_series(np.arange(1, 6) / 10, 0.0))
+    write(base / "0.5" / "volFieldValue.dat", dat_series(np.arange(6, 9) / 10, 100.0))
+    write(base / "0.5" / "volFieldValue_0.5.dat", dat_series(np.arange(6, 11) / 10, 200.0))
+    df = read_time_series(tmp_path, "fieldAverages", "volFieldValue.dat")
+    np.testing.assert_allclose(df["Time"], np.arange(1, 11) / 10)
+    np.testing.assert_allclose((df["volAverage(p)"] - df["Time"])[df["Time"] > 0.55], 200.0,
+                               atol=1e-9)
+
+
 def test_read_time_series_errors(tmp_path):
     base = tmp_path / "postProcessing" / "fo"
     with pytest.raises(FoamOutputError, match="not found"):
