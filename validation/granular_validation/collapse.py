@@ -254,22 +254,11 @@ def read_profiles(case: str | Path, name: str = "runOut") -> dict[float, tuple[n
     return profiles
 
 
-def front(x: np.ndarray, h: np.ndarray, thickness: float) -> float:
-    """Where h last falls below ``thickness``, linear between bin centres (as
-    depositProfile): 0 if h never exceeds it."""
-    above = np.nonzero(h > thickness)[0]
-    if not above.size:
-        return 0.0
-    i = int(above[-1])
-    if i == h.size - 1:
-        return float(x[i] + 0.5 * (x[1] - x[0]))
-    return float(x[i] + (x[i + 1] - x[i]) * (h[i] - thickness) / (h[i] - h[i + 1]))
-
-
 def pile_front(x: np.ndarray, h: np.ndarray, thickness: float) -> float:
     """The end of the pile that is thicker than ``thickness`` from the axis on: where h
-    first falls below it (linear between bin centres). Unlike :func:`front`, grains
-    thrown ahead and gathered against the far wall do not count."""
+    first falls below it (linear between bin centres). Unlike depositProfile's front (the
+    last x thicker than it), grains thrown ahead and gathered against the far wall do not
+    count."""
     below = np.nonzero(h <= thickness)[0]
     if not below.size:
         return float(x[-1] + 0.5 * (x[1] - x[0]))
@@ -398,18 +387,11 @@ def checks(run: CollapseRun, result: CollapseResult) -> list[report.Check]:
 # --------------------------------------------------------------------------------------
 
 
-def cell_counts(case: Path) -> tuple[int, int]:
-    """nx, nz of the tutorial's box (system/cellCounts, written by its Allmesh)."""
-    counts = dict(line.rstrip(";").split() for line in
-                  (case / "system" / "cellCounts").read_text().splitlines()
-                  if line and not line.startswith("//"))
-    return int(counts["nx"]), int(counts["nz"])
-
-
 def yielded_maps(run: CollapseRun) -> list[tuple[float, np.ndarray, np.ndarray]]:
     """At each written time after the start: t*, alpha and yielded on the (nz, nx) grid
     of the box (blockMesh numbers the cells x first)."""
-    nx, nz = cell_counts(run.case)
+    counts = foamio.read_cell_counts(run.case, ("nx", "nz"))
+    nx, nz = counts["nx"], counts["nz"]
     maps = []
     for t in foamio.time_dirs(run.case):
         folder = run.case / t

@@ -35,7 +35,7 @@ from __future__ import annotations
 import math
 import os
 import re
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -48,7 +48,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "FoamOutputError", "time_dirs", "latest_time", "read_sets", "read_all_sets",
-    "read_dat", "restart_file", "read_time_series", "read_internal_field", "read_patch_field",
+    "read_dat", "read_cell_counts", "restart_file", "read_time_series", "read_internal_field", "read_patch_field",
     "alpha_extremes",
 ]
 
@@ -457,6 +457,19 @@ def read_dat(path: PathLike, allow_empty: bool = False) -> pd.DataFrame:
             continue
         data[name] = [_to_float(v, path, n) for v, n in zip(column, linenos)]
     return _check_finite(pd.DataFrame(data), path)
+
+
+def read_cell_counts(case: PathLike, names: Sequence[str]) -> dict[str, int]:
+    """The whole cell counts ``names`` of ``system/cellCounts``, the file that the
+    tutorials' Allmesh writes (bin/granularRunFunctions' writeCellCounts) for blockMesh."""
+    path = Path(case) / "system" / "cellCounts"
+    if not path.is_file():
+        raise FoamOutputError(f"{path}: no cell counts (has ./Allmesh run?)")
+    counts = {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+);", path.read_text(), re.M)}
+    for key in names:
+        if key not in counts:
+            raise FoamOutputError(f"{path}: no entry {key}")
+    return {key: counts[key] for key in names}
 
 
 def restart_file(folder: PathLike, file_name: str) -> Path | None:

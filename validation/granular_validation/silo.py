@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import re
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -240,19 +239,6 @@ def checks(run: SiloRun, result: SiloResult) -> list[report.Check]:
 # --------------------------------------------------------------------------------------
 
 
-def cell_counts(case: Path) -> dict[str, int]:
-    """nOrifice, nCentre, nFloor and nz of ``system/cellCounts`` (Allmesh's
-    writeCellCounts)."""
-    path = case / "system" / "cellCounts"
-    if not path.is_file():
-        raise foamio.FoamOutputError(f"{path}: no cell counts (has ./Allmesh run?)")
-    counts = {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+);", path.read_text(), re.M)}
-    for key in ("nOrifice", "nCentre", "nFloor", "nz"):
-        if key not in counts:
-            raise foamio.FoamOutputError(f"{path}: no entry {key}")
-    return counts
-
-
 @dataclass(frozen=True)
 class Grid:
     """The mesh as an image: cell edges along x and z, and the cell index of each pixel."""
@@ -266,7 +252,7 @@ class Grid:
 def grid(run: SiloRun) -> Grid:
     """The blocks of blockMeshDict side by side: blockMesh numbers each block's cells x
     fastest, then z, block after block."""
-    n = cell_counts(run.case)
+    n = foamio.read_cell_counts(run.case, ("nOrifice", "nCentre", "nFloor", "nz"))
     nO, nF, nz = n["nOrifice"], n["nFloor"], n["nz"]
     xO, xW = 0.5 * run.D, 0.5 * run.W
     if run.half:

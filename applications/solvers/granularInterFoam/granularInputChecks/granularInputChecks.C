@@ -806,14 +806,13 @@ Foam::word Foam::granularInputChecks::checkTransportProperties
 
         // OpenFOAM's message on an unknown model names the word, not the
         // keyword or the file
-        const auto* models = viscosityModel::dictionaryConstructorTablePtr_;
         const word model
         (
             getChoice
             (
                 phaseDict, "transportModel",
                 "viscosity model of phase " + phase,
-                models ? models->sortedToc() : wordList()
+                tableNames(viscosityModel::dictionaryConstructorTablePtr_)
             )
         );
 

@@ -216,6 +216,11 @@ public:
             const EnumType deflt
         );
 
+        //- The sorted names of a run-time selection table (none if it is
+        //  empty)
+        template<class Table>
+        static wordList tableNames(const Table* table);
+
         //- A mandatory vector of finite components: "(x y z)"
         static vector getVector
         (

@@ -36,14 +36,6 @@ Description
 namespace Foam
 {
 
-//- The sorted names of a run-time selection table (none if it is empty)
-template<class Table>
-static wordList tableNames(const Table* table)
-{
-    return table ? table->sortedToc() : wordList();
-}
-
-
 //- The sorted names of a and b, each once
 static wordList unionOf(const wordList& a, const wordList& b)
 {
@@ -94,11 +86,20 @@ static wordList setWriterNames()
     #if (OPENFOAM >= 2206)
     return unionOf
     (
-        tableNames(coordSetWriter::wordConstructorTablePtr_),
-        tableNames(coordSetWriter::wordDictConstructorTablePtr_)
+        granularInputChecks::tableNames
+        (
+            coordSetWriter::wordConstructorTablePtr_
+        ),
+        granularInputChecks::tableNames
+        (
+            coordSetWriter::wordDictConstructorTablePtr_
+        )
     );
     #else
-    return tableNames(writer<scalar>::wordConstructorTablePtr_);
+    return granularInputChecks::tableNames
+    (
+        writer<scalar>::wordConstructorTablePtr_
+    );
     #endif
 }
 

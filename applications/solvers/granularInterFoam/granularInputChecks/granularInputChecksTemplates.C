@@ -26,4 +26,11 @@ EnumType Foam::granularInputChecks::getEnumOrDefault
 }
 
 
+template<class Table>
+Foam::wordList Foam::granularInputChecks::tableNames(const Table* table)
+{
+    return table ? table->sortedToc() : wordList();
+}
+
+
 // ************************************************************************* //
