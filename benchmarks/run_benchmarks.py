@@ -428,6 +428,84 @@ def instruction_counts() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: The nonlocal rheology's cost is measured against localMuI on the same case: the
+#: column collapse (100 x 50, dt 1e-4 s) and the inclined plane (nz 64, dt 1e-3 s)
+NONLOCAL = {"rheology": "nonlocalFluidity"}
+NONLOCAL_TARGET = 1.25
+NONLOCAL_SECTION = ("<!-- nonlocal cost: benchmarks/run --nonlocal-only rewrites this section -->",
+                    "<!-- end of nonlocal cost -->")
+
+
+def nonlocal_variants() -> list[tuple[Variant, float]]:
+    """(variant, fixed step) pairs: each case with localMuI, then with nonlocalFluidity."""
+    collapse = next(v for v in variants((100, 50)) if v.name == "granularInterFoam-Jop-cap")
+    cases = ((collapse, "columnCollapse", 1e-4),
+             (Variant("", "inclinedPlane", "granularInterFoam", {"nz": "64", "nzAir": "16"}),
+              "inclinedPlane", 1e-3))
+    out = []
+    for v, name, dt in cases:
+        out += [(dataclasses.replace(v, name=f"{name}-localMuI"), dt),
+                (dataclasses.replace(v, name=f"{name}-nonlocalFluidity",
+                                     settings={**v.settings, **NONLOCAL}), dt)]
+    return out
+
+
+def nonlocal_cost(repeats: int, steps: int, instructions: bool) -> pd.DataFrame:
+    """Cost per step of nonlocalFluidity against localMuI on each case: the median wall time
+    of interleaved runs and, with valgrind, the instructions per step (callgrind, runs of 15
+    and 5 steps differenced), which this machine's load does not change."""
+    pairs = nonlocal_variants()
+    dts = {v.name: dt for v, dt in pairs}
+    vs = [v for v, _ in pairs]
+    runs = _interleaved(vs, repeats, steps, lambda v: dts[v.name])
+    rows = []
+    for local, nonlocal_ in zip(vs[::2], vs[1::2]):
+        counts = {}
+        if instructions:
+            import profile_steps
+            table = profile_steps.per_step([local, nonlocal_], dts[local.name], (5, 15))
+            counts = {name: table.loc["PROGRAM TOTALS", name] for name in table.columns}
+        for v in (local, nonlocal_):
+            row = _cost_row(v, runs[v.name], runs[local.name], None)
+            row["cells"] = _cells(v)
+            if counts:
+                row["M instr/step"] = counts[v.name] / 1e6
+                row["instruction ratio"] = counts[v.name] / counts[local.name]
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _cells(v: Variant) -> int:
+    if v.tutorial == "inclinedPlane":
+        return int(v.settings["nz"]) + int(v.settings["nzAir"])
+    return 100 * 50
+
+
+def nonlocal_section(table: pd.DataFrame, repeats: int, steps: int) -> str:
+    """The RESULTS.md section of the nonlocal cost, between its markers."""
+    return "\n".join([
+        NONLOCAL_SECTION[0], "",
+        f"**Nonlocal fluidity (rheology nonlocalFluidity) against localMuI: cost per step, "
+        f"fixed dt, {steps} steps, median of {repeats} interleaved runs; 'ratio' and "
+        f"'instruction ratio' are against the localMuI run of the same case (target at most "
+        f"{NONLOCAL_TARGET:g})**", "",
+        report.markdown_table(table, "{:.4g}"), "",
+        NONLOCAL_SECTION[1]])
+
+
+def write_nonlocal_section(text: str) -> None:
+    """Put the section into RESULTS.md, replacing its previous version (or appending it)."""
+    path = PROJECT / "benchmarks" / "RESULTS.md"
+    old = path.read_text() if path.exists() else ""
+    start, end = NONLOCAL_SECTION
+    if start in old and end in old:
+        head, rest = old.split(start, 1)
+        new = head + text + rest.split(end, 1)[1]
+    else:
+        new = old.rstrip("\n") + "\n\n" + text + "\n"
+    path.write_text(new)
+
+
 def machine() -> str:
     cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
                 if line.startswith("model name")), platform.processor())
@@ -449,10 +527,20 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--no-tts", action="store_true", help="no time-to-solution study")
     parser.add_argument("--no-instructions", action="store_true",
                         help="no callgrind instruction counts (needs valgrind)")
+    parser.add_argument("--nonlocal-only", action="store_true",
+                        help="only the nonlocal rheology's cost against localMuI (rewrites "
+                             "its section of RESULTS.md, keeps the rest)")
     args = parser.parse_args(argv)
 
     WORK.mkdir(parents=True, exist_ok=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
+    with_instructions = not args.no_instructions and shutil.which("valgrind") is not None
+    nonlocal_table = nonlocal_cost(args.repeats, args.steps, with_instructions)
+    nonlocal_table.to_csv(RESULTS / "nonlocal_cost.csv", index=False)
+    print(nonlocal_table.to_string(index=False))
+    if args.nonlocal_only:
+        write_nonlocal_section(nonlocal_section(nonlocal_table, args.repeats, args.steps))
+        return 0
     vs = variants(tuple(args.cells))
     runs = _interleaved(vs, args.repeats, args.steps, lambda v: args.dt)
     cells = args.cells[0] * args.cells[1]
@@ -538,11 +626,12 @@ def main(argv: list[str]) -> int:
                "3D chute: hierarchical decomposition (2 1 1), cut across the chute's length; "
                "the wall time per simulated second of the whole tutorial run is in its README.",
                "Regenerate: benchmarks/run (options --repeats, --steps, --cells, --dt, "
-               "--chute-steps, --no-chute, --no-tts, --no-instructions); the per-function "
+               "--chute-steps, --no-chute, --no-tts, --no-instructions, --nonlocal-only); the per-function "
                "instruction profile: benchmarks/profile (results/profile.md).",
                "Instructions per step: 'U solve' is fvMatrix<vector>::solveSegregated (the "
                "momentum solve), 'other' everything else in the step; the same linear-solver "
                "settings, so the U solve differs by its iterations only."] + ([memory_note] if memory_note else []))
+    write_nonlocal_section(nonlocal_section(nonlocal_table, args.repeats, args.steps))
     print(table.to_string(index=False))
     return 0
 

@@ -772,3 +772,66 @@ def coulomb_plug_acceleration(*, theta: float, H: float, W: float, muw: float, r
         return 0.0
     rho = phi * rho_s
     return g * (rho - rho_ambient) / rho * (math.sin(theta) - muw * math.cos(theta) * H / W)
+
+
+# --------------------------------------------------------------------------------------
+# Nonlocal granular fluidity (Kamrin & Koval PRL 2012; Henann & Kamrin PNAS 2013; Kamrin &
+# Henann Soft Matter 2015): the rheology nonlocalFluidity (doc/theory.md, nonlocal section)
+# --------------------------------------------------------------------------------------
+
+#: Glass beads of Henann & Kamrin (PNAS 2013)
+NGF_GLASS_BEADS = {"mus": 0.3819, "mu2": 0.6435, "I0": 0.279, "A": 0.48}
+
+
+def ngf_b(mus: float, mu2: float, I0: float) -> float:
+    """Slope ``b = (mu2 - mus) / I0`` of the linear local law ``mu = mus + b I``."""
+    if not mu2 > mus or not I0 > 0:
+        raise ValueError("need mu2 > mus and I0 > 0")
+    return (mu2 - mus) / I0
+
+
+def ngf_local_fluidity(
+    mu: npt.ArrayLike, *, p: npt.ArrayLike, d: float, rho_s: float, mus: float,
+    mu2: float, I0: float, law: str = "linear",
+) -> FloatOrArray:
+    """Local fluidity ``g_loc = sqrt(p/(rho_s d^2)) I_loc(mu) / mu`` (0 for ``mu <= mus``):
+    ``I_loc = (mu - mus)/b`` for ``law="linear"``, ``I0 (mu - mus)/(mu2 - mu)`` for
+    ``law="JopPouliquen"`` (Dunatunga & Kamrin JFM 2022; infinite from ``mu2`` on)."""
+    m = _array(mu, "mu")
+    scale = np.sqrt(_nonnegative(p, "p") / rho_s) / d
+    excess = np.maximum(m - mus, 0.0)
+    if law == "linear":
+        i_loc = excess / ngf_b(mus, mu2, I0)
+    elif law == "JopPouliquen":
+        with np.errstate(divide="ignore"):
+            i_loc = np.where(m < mu2, I0 * excess / np.maximum(mu2 - m, 0.0), np.inf)
+    else:
+        raise ValueError(f"law must be 'linear' or 'JopPouliquen', not {law!r}")
+    return _out(scale * i_loc / m)
+
+
+def ngf_cooperative_length(mu: npt.ArrayLike, *, A: float, d: float, mus: float) -> FloatOrArray:
+    """Cooperative length ``xi = A d / sqrt|mu - mus|``; a zone of constant ``mu < mus``
+    next to a flowing one creeps with ``g ~ exp(-z/xi)``."""
+    return _out(A * d / np.sqrt(np.abs(_array(mu, "mu") - mus)))
+
+
+def ngf_h_stop(
+    theta: npt.ArrayLike, *, A: float, d: float, mus: float, kappa: float = math.pi / 2,
+) -> FloatOrArray:
+    """Thickness below which a layer on a rough incline stops: ``h_stop = kappa A d /
+    sqrt(tan(theta) - mus)``, the marginal mode of the fluidity equation linearised about
+    ``g = 0`` with ``mu = tan(theta)``; ``kappa = pi/2`` for ``g = 0`` at the base and no
+    flux at the surface, ``pi`` for ``g = 0`` at both."""
+    t = np.tan(_array(theta, "theta"))
+    if (t <= mus).any():
+        raise ValueError("h_stop is defined for tan(theta) > mus only")
+    return _out(kappa * A * d / np.sqrt(t - mus))
+
+
+def ngf_airy_length(*, A: float, d: float, W: float, mu_w: float) -> float:
+    """Length ``l = (A^2 d^2 W / mu_w)^(1/3)`` of the Airy tail of a heap flow between side
+    walls, where ``mu = tan(theta) - mu_w y / W`` falls through ``mus`` linearly with depth."""
+    if A <= 0 or d <= 0 or W <= 0 or mu_w <= 0:
+        raise ValueError("A, d, W and mu_w must be > 0")
+    return (A * A * d * d * W / mu_w) ** (1.0 / 3.0)

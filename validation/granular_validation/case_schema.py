@@ -167,6 +167,10 @@ RHEOLOGY_MODELS: dict[str, Entry] = {
     "alphaBG": Number(0.0, 2.0, high_closed=False),
     "regularisation": Word(("cap", "ChauchatMedale")),
     "lambda": Number(0.0, 1e6, unit="1/s"),
+    "rheology": Word(("localMuI", "nonlocalFluidity")),
+    "A": Number(0.0, 100.0, low_closed=True),
+    "t0": Number(0.0, 1e6, unit="s"),
+    "localFluidity": Word(("linear", "JopPouliquen")),
 }
 
 AMBIENT: dict[str, Entry] = {

@@ -15,6 +15,9 @@ pytestmark = pytest.mark.needs_build
 
 DICT = "constant/rheologyTest"
 
+#: The nonlocal rheology with valid coefficients (the test case has 0/fluidity)
+NONLOCAL = {"rheology": "nonlocalFluidity", "A": "0.48", "t0": "1e-3"}
+
 # (what is wrong, entries to set or remove, keyword the message must name)
 BAD_RHEOLOGY = [
     ("mu2 equal to mus", {"mu2": "0.381862867"}, "mu2"),
@@ -54,6 +57,20 @@ BAD_RHEOLOGY = [
     ("lambda above 1e6", {"regularisation": "ChauchatMedale", "lambda": "1e7"}, "lambda"),
     ("Barker-Gray muInf above 10", {"frictionLaw": "BarkerGray", "alpha": "1.9", "muInf": "11"},
      "muInf"),
+    # The rheology family and the nonlocal fluidity's coefficients
+    ("unknown rheology", {"rheology": "granularFluidity"}, "rheology"),
+    ("nonlocal A negative", {**NONLOCAL, "A": "-0.1"}, "'A'"),
+    ("nonlocal A above 100", {**NONLOCAL, "A": "200"}, "'A'"),
+    ("nonlocal without A", {"rheology": "nonlocalFluidity", "t0": "1e-3"}, "'A'"),
+    ("nonlocal t0 zero", {**NONLOCAL, "t0": "0"}, "t0"),
+    ("nonlocal t0 negative", {**NONLOCAL, "t0": "-1e-3"}, "t0"),
+    ("nonlocal without t0", {"rheology": "nonlocalFluidity", "A": "0.48"}, "t0"),
+    ("nonlocal unknown local fluidity", {**NONLOCAL, "localFluidity": "quadratic"},
+     "localFluidity"),
+    ("nonlocal with the Barker-Gray law",
+     {**NONLOCAL, "frictionLaw": "BarkerGray", "muInf": "0.05", "alpha": "1.9"}, "frictionLaw"),
+    ("nonlocal b zero (mu2 = mus)", {**NONLOCAL, "mu2": "0.381862867"}, "mu2"),
+    ("A negative under localMuI", {"A": "-1"}, "'A'"),
     # Unknown keywords
     ("misspelt mus", {"mus": None, "muss": "0.381862867"}, "'muss'"),
     ("unknown keyword", {"grainShape": "round"}, "'grainShape'"),

@@ -29,18 +29,8 @@ surfaceScalarField muf
     }()
 );
 
-// Coulomb walls convert their stress muW pGrain into a slip velocity with the
-// viscosity of the wall flux. It must not depend on the wall's own shear rate:
-// a viscosity mu(I) p/gammaDot of the wall face would make the wall stress
-// mu(I) p whatever the slip, so these faces take the wall cell's viscosity
-forAll(muf.boundaryField(), patchi)
-{
-    if (isA<coulombWallFrictionFvPatchVectorField>(U.boundaryField()[patchi]))
-    {
-        muf.boundaryFieldRef()[patchi] =
-            mu.boundaryField()[patchi].patchInternalField();
-    }
-}
+// Coulomb walls take their wall cells' viscosity (see coulombWallFriction)
+coulombWallFrictionFvPatchVectorField::setWallViscosity(U, mu, muf);
 
 // Wall conditions (coulombWallFriction) see the viscosity of the wall flux.
 // Not the coupled patches: there mu holds the neighbour cells' viscosity, which

@@ -37,21 +37,9 @@ volScalarField& alpha2(mixture.alpha2());
 const dimensionedScalar& rho1 = mixture.rho1();
 const dimensionedScalar& rho2 = mixture.rho2();
 
-// The granular phase is phase 1 and uses the mu(I) rheology
-const auto* granularModelPtr =
-    isA<viscosityModels::muI>(mixture.nuModel1())
-  ? &refCast<const viscosityModels::muI>(mixture.nuModel1())
-  : nullptr;
-
-if (!granularModelPtr)
-{
-    FatalIOErrorInFunction(mixture)
-        << "granularInterFoam needs the granular phase '"
-        << mixture.phase1Name() << "' (the first of 'phases') to use"
-        << " transportModel " << viscosityModels::muI::typeName
-        << ", not " << mixture.nuModel1().type()
-        << " in " << mixture.objectPath() << exit(FatalIOError);
-}
+// The granular phase is phase 1 and uses the muI viscosityModel (checked here,
+// before the other fields; its rheology is taken in createGranularControls.H)
+viscosityModels::muI::rheology(mixture.nuModel1(), mixture.phase1Name());
 
 volScalarField rho
 (

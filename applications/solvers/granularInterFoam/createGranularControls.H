@@ -6,4 +6,7 @@ typedef granularControls::viscosityInterpolationType viscosityInterpolationType;
 const viscosityInterpolationType viscosityInterpolation =
     controls.viscosityInterpolation();
 
-const granularRheology& rheology = granularModelPtr->rheology();
+
+// The granular phase's rheology (any of the granularRheology family)
+const granularRheology& rheology =
+    viscosityModels::muI::rheology(mixture.nuModel1(), mixture.phase1Name());

@@ -17,9 +17,11 @@ Description
 
     - Interface capturing with MULES (OpenFOAM's VoF alpha equation), PIMPLE
       pressure-velocity coupling, time step from the Courant limits.
-    - The granular phase uses the muI viscosityModel of libgranularRheology:
-      its viscosity is updated with the current velocity and pressure inside
-      every outer corrector (mixture.correct()).
+    - The granular phase uses the muI viscosityModel of libgranularRheology,
+      which holds the run-time-selected rheology (granularRheology: localMuI,
+      nonlocalFluidity): its viscosity (and the nonlocal fluidity) is updated
+      with the current velocity and pressure inside every outer corrector
+      (mixture.correct()). The solver sees the base class only.
     - The viscous stress div(mu (grad U + grad U^T)) is treated so that the
       viscosity need not limit the time step: the implicit Laplacian carries
       stressImplicitFactor (default 1, interFoam's treatment) times the
@@ -32,15 +34,16 @@ Description
       and settles more slowly: it is offered for experiments, not as the
       default.
     - The face viscosity of the stress is, by default, the granular law
-      evaluated on each face (granularRheology::etaFace(): face strain rate,
-      interpolated pGrain), blended with the ambient fluid's by the face
+      evaluated on each face (granularRheology::etaFace(), e.g. localMuI's:
+      face strain rate, interpolated pGrain), blended with the ambient fluid's by the face
       phase fraction. Interpolating the cell viscosities (interFoam's
       choice, 'linear') overestimates it where eta varies steeply: the
       confined heap flow's velocity was 27 % low at 40 cells next to its
       yield surface (0.1 % with face), the inclined plane 8 times less
       accurate at 32 cells. The mixture viscosity 'mu' is registered, with
       the viscosity of the wall flux on the patches, for wall conditions; on
-      coulombWallFriction walls that is the wall cell's viscosity (a face
+      coulombWallFriction walls that is the wall cell's viscosity
+      (coulombWallFrictionFvPatchVectorField::setWallViscosity: a face
       viscosity mu(I) p/gammaDot of the wall face would make the wall stress
       mu(I) p whatever the slip).
     - Optional slope driving for layers periodic along the slope: the

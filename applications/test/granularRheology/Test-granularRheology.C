@@ -34,6 +34,7 @@ Usage
     Test-granularRheology                # all checks
     Test-granularRheology -checkInput    # only read the dictionary
     Test-granularRheology -nanInput      # only the NaN checks
+    Test-granularRheology -nonlocal      # only the nonlocalFluidity checks
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -145,7 +146,11 @@ void checkNaN
         d2.set("frictionLaw", lawName);
         d2.set("muInf", 0.05);
         d2.set("alpha", 1.9);
-        granularRheology r2(d2, U, word::null, 0);
+        autoPtr<granularRheology> r2Ptr
+        (
+            granularRheology::New(d2, U, word::null, 0)
+        );
+        granularRheology& r2 = *r2Ptr;
 
         for (const word what : {"p", "U"})
         {
@@ -175,6 +180,79 @@ void checkNaN
     }
 }
 
+//- Homogeneous simple shear under a uniform pressure, with no gravity: the
+//  fluidity of nonlocalFluidity relaxes to the local fluidity gammaDot/mu(I)
+//  of its local law (linear mus + b I, or Jop-Pouliquen) and the friction it
+//  carries, muI = eta gammaDot/p, is that law's mu(I), to 1e-6. The fluidity
+//  starts at the uniform value of 0/fluidity, and the time step is t0.
+void checkNonlocal
+(
+    const dictionary& dict,
+    Time& runTime,
+    volVectorField& U,
+    volScalarField& p
+)
+{
+    const scalar p0 = 25;
+    const scalar d = dict.get<scalar>("d");
+    const scalar rhoS = dict.get<scalar>("rhoS");
+    const scalar mus = dict.get<scalar>("mus");
+    const scalar mu2 = dict.get<scalar>("mu2");
+    const scalar I0 = dict.get<scalar>("I0");
+    const scalar b = (mu2 - mus)/I0;
+
+    for (const word law : {"linear", "JopPouliquen"})
+    {
+        for (const scalar Itarget : {0.01, 0.1, 0.5})
+        {
+            dictionary d2(dict);
+            d2.set("rheology", "nonlocalFluidity");
+            d2.set("A", 0.48);
+            d2.set("t0", runTime.deltaTValue());
+            d2.set("localFluidity", law);
+            p == dimensionedScalar("p", dimPressure, p0);
+            const scalar gammaDot = Itarget*Foam::sqrt(p0/rhoS)/d;
+            setShear(U, gammaDot);
+
+            // 0/fluidity is read at the start time
+            runTime.setTime(0, 0);
+            autoPtr<granularRheology> r
+            (
+                granularRheology::New(d2, U, word::null, 0)
+            );
+            for (label step = 0; step < 200; ++step)
+            {
+                ++runTime;
+                r->correct();
+            }
+
+            const scalar I = gammaDot*d/Foam::sqrt(p0/rhoS);
+            const scalar muLocal =
+                law == "linear"
+              ? mus + b*I
+              : mus + (mu2 - mus)*I/(I0 + I);
+            const scalar gLocal = gammaDot/muLocal;
+            const volScalarField& g =
+                U.mesh().lookupObject<volScalarField>("fluidity");
+
+            scalar errG = 0, errMu = 0, errEta = 0;
+            forAll(g, celli)
+            {
+                errG = max(errG, mag(g[celli]/gLocal - 1));
+                errMu = max(errMu, mag(r->muI()[celli]/muLocal - 1));
+                errEta = max(errEta, mag(r->eta()[celli]*g[celli]/p0 - 1));
+            }
+            const word tag
+            (
+                "nonlocal " + law + " I " + Foam::name(Itarget)
+            );
+            report(errG < 1e-6, tag + " g = g_loc", "error " + name(errG));
+            report(errMu < 1e-6, tag + " mu = mu_loc(I)", "error " + name(errMu));
+            report(errEta < 1e-12, tag + " eta = p/g", "error " + name(errEta));
+        }
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -185,6 +263,12 @@ int main(int argc, char *argv[])
     (
         "nanInput",
         "only the checks of NaN pressures and velocities (traps off)"
+    );
+    argList::addBoolOption
+    (
+        "nonlocal",
+        "only the checks of rheology nonlocalFluidity in homogeneous shear"
+        " (needs 0/fluidity)"
     );
 
     #include "setRootCase.H"
@@ -226,12 +310,24 @@ int main(int argc, char *argv[])
         calculatedFvPatchScalarField::typeName
     );
 
-    granularRheology rheology(dict, U, word::null, 0);
+    autoPtr<granularRheology> rheologyPtr
+    (
+        granularRheology::New(dict, U, word::null, 0)
+    );
+    granularRheology& rheology = *rheologyPtr;
 
     if (args.found("checkInput"))
     {
         Info<< "Input read" << endl;
         return 0;
+    }
+
+    if (args.found("nonlocal"))
+    {
+        checkNonlocal(dict, runTime, U, p);
+        Info<< nl << (nFailed ? "FAILED " : "ALL PASSED ") << nFailed
+            << " failure(s)" << endl;
+        return nFailed;
     }
 
     if (args.found("nanInput"))
@@ -351,7 +447,11 @@ int main(int argc, char *argv[])
     {
         dictionary d2(dict);
         d2.set("rhoAmbient", 1.2);
-        granularRheology r2(d2, U, word::null, 0);
+        autoPtr<granularRheology> r2Ptr
+        (
+            granularRheology::New(d2, U, word::null, 0)
+        );
+        granularRheology& r2 = *r2Ptr;
         p == dimensionedScalar("p", dimPressure, p0);
         gh == dimensionedScalar("gh", gh.dimensions(), -10.0);
         r2.correct();
@@ -429,7 +529,11 @@ int main(int argc, char *argv[])
         dictionary d2(dict);
         d2.set("mus", 0.3);
         d2.set("mu2", 0.5);
-        granularRheology r2(dict, U, word::null, 0);
+        autoPtr<granularRheology> r2Ptr
+        (
+            granularRheology::New(dict, U, word::null, 0)
+        );
+        granularRheology& r2 = *r2Ptr;
         r2.read(d2);
         report
         (
@@ -449,7 +553,11 @@ int main(int argc, char *argv[])
         d2.set("frictionLaw", lawName);
         d2.set("muInf", 0.05);
         d2.set("alpha", 1.9);
-        granularRheology r2(d2, U, word::null, 0);
+        autoPtr<granularRheology> r2Ptr
+        (
+            granularRheology::New(d2, U, word::null, 0)
+        );
+        granularRheology& r2 = *r2Ptr;
 
         for (const scalar pRaw : {0.0, 1e-290})
         {

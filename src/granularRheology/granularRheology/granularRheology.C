@@ -18,9 +18,12 @@ License
 namespace Foam
 {
     defineTypeNameAndDebug(granularRheology, 0);
+    defineRunTimeSelectionTable(granularRheology, dictionary);
 }
 
 constexpr Foam::scalar Foam::granularRheology::IMax;
+
+const Foam::word Foam::granularRheology::defaultRheology("localMuI");
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -49,23 +52,17 @@ Foam::volScalarField Foam::granularRheology::makeField
 }
 
 
-void Foam::granularRheology::evaluate
+void Foam::granularRheology::regularisedStrainRate
 (
     const scalarField& gammaDot,
-    const scalarField& pGrain,
-    scalarField& I,
-    scalarField& mu,
-    scalarField& eta,
-    scalarField& yielded
+    scalarField& gammaDotR
 ) const
 {
-    // Regularised rate, kept away from zero so that eta is defined (and
-    // capped) in static zones for every regularisation. A NaN strain rate
-    // or pressure (a flow that blew up, with floating-point traps off) is
-    // kept NaN through I, mu and eta, so that it shows in the fields: each
-    // bound below is max() or min() for every other value, tested for NaN
-    // first (an ordered comparison with NaN would trap where traps are on).
-    scalarField gammaDotR(gammaDot.size());
+    // A NaN strain rate or pressure (a flow that blew up, with
+    // floating-point traps off) is kept NaN through I, mu and eta, so that
+    // it shows in the fields: each bound is max() or min() for every other
+    // value, tested for NaN first (an ordered comparison with NaN would trap
+    // where traps are on).
     regularisation_->strainRate(gammaDot, gammaDotR);
     forAll(gammaDotR, i)
     {
@@ -74,11 +71,20 @@ void Foam::granularRheology::evaluate
             gammaDotR[i] = ROOTVSMALL;
         }
     }
+}
 
-    // Operation for operation the field algebra gammaDotR*d/sqrt(pGrain/rhoS)
-    // of before, so the values are unchanged; where the quotient would exceed
-    // IMax (a vanishing pressure floor: overflow or division by zero) it is
-    // not formed
+
+void Foam::granularRheology::inertialNumber
+(
+    const scalarField& gammaDotR,
+    const scalarField& pGrain,
+    scalarField& I
+) const
+{
+    // Operation for operation the field algebra gammaDotR*d/sqrt(pGrain/rhoS),
+    // so the values are those of that algebra; where the quotient would
+    // exceed IMax (a vanishing pressure floor: overflow or division by zero)
+    // it is not formed
     forAll(I, i)
     {
         const scalar num = gammaDotR[i]*d_;
@@ -87,16 +93,6 @@ void Foam::granularRheology::evaluate
             (std::isnan(num) || std::isnan(den) || num < IMax*den)
           ? num/den
           : IMax;
-    }
-    frictionLaw_->mu(I, mu);
-
-    const scalar mus = frictionLaw_->staticFriction();
-    forAll(eta, i)
-    {
-        const scalar e = mu[i]*pGrain[i]/gammaDotR[i];
-        eta[i] = (std::isnan(e) || e < etaMax_) ? e : etaMax_;
-        yielded[i] =
-            (!std::isnan(e) && eta[i]*gammaDot[i] >= mus*pGrain[i]) ? 1 : 0;
     }
 }
 
@@ -244,259 +240,17 @@ void Foam::granularRheology::update()
         strainRate(gradU_.boundaryField()[patchi], gammaDotBf[patchi]);
     }
 
-    evaluate
-    (
-        gammaDot_.primitiveField(),
-        pGrain_.primitiveField(),
-        I_.primitiveFieldRef(),
-        muI_.primitiveFieldRef(),
-        eta_.primitiveFieldRef(),
-        yielded_.primitiveFieldRef()
-    );
-
-    forAll(eta_.boundaryField(), patchi)
-    {
-        evaluate
-        (
-            gammaDot_.boundaryField()[patchi],
-            pGrain_.boundaryField()[patchi],
-            I_.boundaryFieldRef()[patchi],
-            muI_.boundaryFieldRef()[patchi],
-            eta_.boundaryFieldRef()[patchi],
-            yielded_.boundaryFieldRef()[patchi]
-        );
-    }
+    correctViscosity();
 
     updateStatistics();
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::granularRheology::granularRheology
+void Foam::granularRheology::readShared
 (
     const dictionary& dict,
-    const volVectorField& U,
-    const word& alphaName,
-    const scalar rhoAmbient,
-    const wordList& ownerKeywords
+    const word& modelType
 )
-:
-    U_(U),
-    alphaName_(alphaName),
-    rhoAmbientDefault_(rhoAmbient),
-    ownerKeywords_(ownerKeywords),
-    unused_(),
-    frictionLaw_(nullptr),
-    regularisation_(nullptr),
-    d_(0),
-    rhoS_(0),
-    phi_(0),
-    pMin_(0),
-    etaMax_(0),
-    rhoAmbient_(0),
-    pAmbient_(0),
-    pName_("p"),
-    ghName_("gh"),
-    pGrain_(makeField("pGrain", U.mesh(), dimPressure, 0)),
-    gradU_
-    (
-        IOobject
-        (
-            "granularRheology:gradU",
-            U.mesh().time().timeName(),
-            U.mesh(),
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        U.mesh(),
-        dimensionedTensor("gradU", dimless/dimTime, Zero)
-    ),
-    gammaDot_(makeField("gammaDot", U.mesh(), dimless/dimTime, 0)),
-    I_(makeField("I", U.mesh(), dimless, 0)),
-    muI_(makeField("muI", U.mesh(), dimless, 0)),
-    eta_(makeField("eta", U.mesh(), dimPressure*dimTime, 0)),
-    yielded_(makeField("yielded", U.mesh(), dimless, 0))
-{
-    read(dict);
-    pGrain_ == dimensionedScalar("pMin", dimPressure, pMin_);
-    correct();
-}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::tmp<Foam::volScalarField> Foam::granularRheology::nu() const
-{
-    return tmp<volScalarField>::New
-    (
-        "nuGranular",
-        eta_/dimensionedScalar("rhoBulk", dimDensity, bulkDensity())
-    );
-}
-
-
-Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::etaFace() const
-{
-    const fvMesh& mesh = U_.mesh();
-
-    // Face velocity gradient: the linearly interpolated cell gradient with its
-    // normal part replaced by the corrected snGrad (the difference across the
-    // face plus the non-orthogonal correction from the same gradient). One
-    // pass over the faces: the field algebra of the same formulas made eight
-    // temporary face fields, three of them tensors. The values are those of
-    // that algebra to the last bit where the compiler does not contract a*b + c
-    // into fused multiply-adds (x86-64 Gcc without -mfma, the default build)
-    const surfaceScalarField& weights = mesh.weights();
-    const surfaceScalarField& deltaCoeffs = mesh.nonOrthDeltaCoeffs();
-    const surfaceVectorField& corrVecs = mesh.nonOrthCorrectionVectors();
-    const surfaceVectorField& Sf = mesh.Sf();
-    const surfaceScalarField& magSf = mesh.magSf();
-
-    const auto faceStrainRate = []
-    (
-        const vector& nf,
-        const tensor& gradUf,
-        const vector& snGradU
-    )
-    {
-        return strainRate(gradUf + nf*(snGradU - (nf & gradUf)));
-    };
-
-    auto tetaf = tmp<surfaceScalarField>::New
-    (
-        IOobject
-        (
-            "etaf",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh,
-        dimensionedScalar("etaf", eta_.dimensions(), 0)
-    );
-    surfaceScalarField& etaf = tetaf.ref();
-
-    // I, mu and yielded on the faces are not kept
-    const auto evaluateFaces = [&]
-    (
-        const scalarField& gammaDotf,
-        const scalarField& pGrainf,
-        scalarField& eta
-    )
-    {
-        scalarField I(eta.size()), mu(eta.size()), yielded(eta.size());
-        evaluate(gammaDotf, pGrainf, I, mu, eta, yielded);
-    };
-
-    {
-        const labelUList& own = mesh.owner();
-        const labelUList& nei = mesh.neighbour();
-        const tensorField& gradU = gradU_.primitiveField();
-        const vectorField& U = U_.primitiveField();
-        const scalarField& p = pGrain_.primitiveField();
-
-        scalarField gammaDotf(nei.size()), pGrainf(nei.size());
-        forAll(nei, facei)
-        {
-            const label o = own[facei];
-            const label n = nei[facei];
-            const scalar w = weights[facei];
-
-            // As OpenFOAM's linear scheme: w (phi_P - phi_N) + phi_N
-            const tensor gradUf = w*(gradU[o] - gradU[n]) + gradU[n];
-            const vector snGradU =
-                deltaCoeffs[facei]*(U[n] - U[o])
-              + (corrVecs[facei] & gradUf);
-
-            gammaDotf[facei] =
-                faceStrainRate(Sf[facei]/magSf[facei], gradUf, snGradU);
-            pGrainf[facei] = w*(p[o] - p[n]) + p[n];
-        }
-        evaluateFaces(gammaDotf, pGrainf, etaf.primitiveFieldRef());
-    }
-
-    forAll(etaf.boundaryField(), patchi)
-    {
-        const fvPatchVectorField& Up = U_.boundaryField()[patchi];
-        const fvPatchTensorField& gradUp = gradU_.boundaryField()[patchi];
-        const fvPatchScalarField& pp = pGrain_.boundaryField()[patchi];
-        const vectorField nf
-        (
-            Sf.boundaryField()[patchi]/magSf.boundaryField()[patchi]
-        );
-
-        tensorField gradUf;
-        vectorField snGradU;
-        scalarField pGrainf;
-        if (mesh.boundary()[patchi].coupled())
-        {
-            const scalarField& w = weights.boundaryField()[patchi];
-            gradUf =
-                w*gradUp.patchInternalField()
-              + (1 - w)*gradUp.patchNeighbourField();
-            snGradU =
-                Up.snGrad(deltaCoeffs.boundaryField()[patchi])
-              + (corrVecs.boundaryField()[patchi] & gradUf);
-            pGrainf =
-                w*pp.patchInternalField() + (1 - w)*pp.patchNeighbourField();
-        }
-        else
-        {
-            gradUf = gradUp;
-            snGradU = Up.snGrad();
-            pGrainf = pp;
-        }
-
-        scalarField gammaDotf(nf.size());
-        forAll(nf, facei)
-        {
-            gammaDotf[facei] =
-                faceStrainRate(nf[facei], gradUf[facei], snGradU[facei]);
-        }
-        evaluateFaces(gammaDotf, pGrainf, etaf.boundaryFieldRef()[patchi]);
-    }
-
-    return tetaf;
-}
-
-
-Foam::tmp<Foam::scalarField>
-Foam::granularRheology::nu(const label patchi) const
-{
-    return eta_.boundaryField()[patchi]/bulkDensity();
-}
-
-
-void Foam::granularRheology::correct()
-{
-    updateGrainPressure();
-    update();
-}
-
-
-void Foam::granularRheology::correct(const volScalarField& pGrainUnclipped)
-{
-    pGrain_ = max(pGrainUnclipped, dimensionedScalar("pMin", dimPressure, pMin_));
-    pGrain_.correctBoundaryConditions();
-    update();
-}
-
-
-Foam::wordList Foam::granularRheology::keywords()
-{
-    return wordList
-    ({
-        "frictionLaw", "regularisation", "d", "rhoS", "phi", "pMin",
-        "etaMax", "rhoAmbient", "pAmbient", "p", "gh", "writeFields"
-    });
-}
-
-
-bool Foam::granularRheology::read(const dictionary& dict)
 {
     using namespace granularInput;
 
@@ -509,10 +263,23 @@ bool Foam::granularRheology::read(const dictionary& dict)
         DynamicList<word> allowed(keywords());
         allowed.append(ownerKeywords_);
         DynamicList<word> tolerated;
+        rheologyKeywords(modelType, allowed, tolerated);
         familyKeywords<frictionLaw>(lawType, allowed, tolerated);
         familyKeywords<regularisation>(regType, allowed, tolerated);
 
         unused_ = checkKeywords(dict, allowed, tolerated);
+    }
+
+    rheologyGiven_ = dict.found("rheology", keyType::LITERAL);
+    if (rheologyGiven_ && selectedName<granularRheology>(dict, "rheology") != modelType)
+    {
+        fail
+        (
+            dict, "rheology",
+            "keyword 'rheology' names " + dict.get<word>("rheology")
+          + " but the running rheology is " + modelType
+          + ": the rheology cannot change during a run"
+        );
     }
 
     frictionLaw_ = frictionLaw::New(dict);
@@ -523,6 +290,7 @@ bool Foam::granularRheology::read(const dictionary& dict)
     // the selection, which names a missing or unknown model first.
     checkUnselected<frictionLaw>(dict, lawType, unused_);
     checkUnselected<regularisation>(dict, regType, unused_);
+    checkUnselected<granularRheology>(dict, modelType, unused_);
 
     d_ = get
     (
@@ -574,9 +342,322 @@ bool Foam::granularRheology::read(const dictionary& dict)
     {
         f->writeOpt() = w;
     }
+}
 
+
+void Foam::granularRheology::rheologyKeywords
+(
+    const word& modelType,
+    DynamicList<word>& allowed,
+    DynamicList<word>& tolerated
+)
+{
+    granularInput::familyKeywords<granularRheology>
+    (
+        modelType, allowed, tolerated
+    );
+    const HashTable<wordList>& options = optionsTable();
+    for (const word& name : options.sortedToc())
+    {
+        DynamicList<word>& list = (name == modelType ? allowed : tolerated);
+        for (const word& key : options[name])
+        {
+            if (!list.found(key))
+            {
+                list.append(key);
+            }
+        }
+    }
+}
+
+
+void Foam::granularRheology::construct(const dictionary& dict)
+{
+    readModel(dict);
     writeSummary(Info);
+    correct();
+}
 
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::granularRheology::granularRheology
+(
+    const word& modelType,
+    const dictionary& dict,
+    const volVectorField& U,
+    const word& alphaName,
+    const scalar rhoAmbient,
+    const wordList& ownerKeywords
+)
+:
+    rhoAmbientDefault_(rhoAmbient),
+    ownerKeywords_(ownerKeywords),
+    unused_(),
+    rheologyGiven_(false),
+    rhoAmbient_(0),
+    pAmbient_(0),
+    pName_("p"),
+    ghName_("gh"),
+    U_(U),
+    alphaName_(alphaName),
+    frictionLaw_(nullptr),
+    regularisation_(nullptr),
+    d_(0),
+    rhoS_(0),
+    phi_(0),
+    pMin_(0),
+    etaMax_(0),
+    pGrain_(makeField("pGrain", U.mesh(), dimPressure, 0)),
+    gradU_
+    (
+        IOobject
+        (
+            "granularRheology:gradU",
+            U.mesh().time().timeName(),
+            U.mesh(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        U.mesh(),
+        dimensionedTensor("gradU", dimless/dimTime, Zero)
+    ),
+    gammaDot_(makeField("gammaDot", U.mesh(), dimless/dimTime, 0)),
+    I_(makeField("I", U.mesh(), dimless, 0)),
+    muI_(makeField("muI", U.mesh(), dimless, 0)),
+    eta_(makeField("eta", U.mesh(), dimPressure*dimTime, 0)),
+    yielded_(makeField("yielded", U.mesh(), dimless, 0))
+{
+    readShared(dict, modelType);
+    pGrain_ == dimensionedScalar("pMin", dimPressure, pMin_);
+}
+
+
+// * * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::granularRheology> Foam::granularRheology::New
+(
+    const dictionary& dict,
+    const volVectorField& U,
+    const word& alphaName,
+    const scalar rhoAmbient,
+    const wordList& ownerKeywords
+)
+{
+    const word modelType
+    (
+        dict.found("rheology", keyType::LITERAL)
+      ? granularInput::selectedName<granularRheology>(dict, "rheology")
+      : defaultRheology
+    );
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    if (!cstrIter.found())
+    {
+        // The default, if the library was built without it
+        FatalIOErrorInFunction(dict)
+            << "Unknown rheology " << modelType << nl << "    Valid rheology"
+            << " types: " << dictionaryConstructorTablePtr_->sortedToc()
+            << exit(FatalIOError);
+    }
+    return autoPtr<granularRheology>
+    (
+        cstrIter()(dict, U, alphaName, rhoAmbient, ownerKeywords)
+    );
+}
+
+
+Foam::HashTable<Foam::wordList>& Foam::granularRheology::optionsTable()
+{
+    // Constructed on first use: the rheologies register from their own
+    // static initialisers, in any order
+    static HashTable<wordList> table;
+    return table;
+}
+
+
+Foam::HashTable<Foam::granularInput::coefficientList>&
+Foam::granularRheology::coefficientsTable()
+{
+    static HashTable<granularInput::coefficientList> table;
+    return table;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volScalarField> Foam::granularRheology::nu() const
+{
+    return tmp<volScalarField>::New
+    (
+        "nuGranular",
+        eta_/dimensionedScalar("rhoBulk", dimDensity, bulkDensity())
+    );
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::granularRheology::newFaceViscosity() const
+{
+    const fvMesh& mesh = U_.mesh();
+    return tmp<surfaceScalarField>::New
+    (
+        IOobject
+        (
+            "etaf",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensionedScalar("etaf", eta_.dimensions(), 0)
+    );
+}
+
+
+void Foam::granularRheology::faceStrainRateAndPressure
+(
+    scalarField& gammaDotf,
+    scalarField& pGrainf,
+    List<scalarField>& gammaDotPatch,
+    List<scalarField>& pGrainPatch
+) const
+{
+    const fvMesh& mesh = U_.mesh();
+
+    // One pass over the faces: the field algebra of the same formulas made
+    // eight temporary face fields, three of them tensors. The values are
+    // those of that algebra to the last bit where the compiler does not
+    // contract a*b + c into fused multiply-adds (x86-64 Gcc without -mfma,
+    // the default build)
+    const surfaceScalarField& weights = mesh.weights();
+    const surfaceScalarField& deltaCoeffs = mesh.nonOrthDeltaCoeffs();
+    const surfaceVectorField& corrVecs = mesh.nonOrthCorrectionVectors();
+    const surfaceVectorField& Sf = mesh.Sf();
+    const surfaceScalarField& magSf = mesh.magSf();
+
+    const auto faceStrainRate = []
+    (
+        const vector& nf,
+        const tensor& gradUf,
+        const vector& snGradU
+    )
+    {
+        return strainRate(gradUf + nf*(snGradU - (nf & gradUf)));
+    };
+
+    {
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        const tensorField& gradU = gradU_.primitiveField();
+        const vectorField& U = U_.primitiveField();
+        const scalarField& p = pGrain_.primitiveField();
+
+        gammaDotf.setSize(nei.size());
+        pGrainf.setSize(nei.size());
+        forAll(nei, facei)
+        {
+            const label o = own[facei];
+            const label n = nei[facei];
+            const scalar w = weights[facei];
+
+            // As OpenFOAM's linear scheme: w (phi_P - phi_N) + phi_N
+            const tensor gradUf = w*(gradU[o] - gradU[n]) + gradU[n];
+            const vector snGradU =
+                deltaCoeffs[facei]*(U[n] - U[o])
+              + (corrVecs[facei] & gradUf);
+
+            gammaDotf[facei] =
+                faceStrainRate(Sf[facei]/magSf[facei], gradUf, snGradU);
+            pGrainf[facei] = w*(p[o] - p[n]) + p[n];
+        }
+    }
+
+    const label nPatches = mesh.boundary().size();
+    gammaDotPatch.setSize(nPatches);
+    pGrainPatch.setSize(nPatches);
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatchVectorField& Up = U_.boundaryField()[patchi];
+        const fvPatchTensorField& gradUp = gradU_.boundaryField()[patchi];
+        const fvPatchScalarField& pp = pGrain_.boundaryField()[patchi];
+        const vectorField nf
+        (
+            Sf.boundaryField()[patchi]/magSf.boundaryField()[patchi]
+        );
+
+        tensorField gradUf;
+        vectorField snGradU;
+        if (mesh.boundary()[patchi].coupled())
+        {
+            const scalarField& w = weights.boundaryField()[patchi];
+            gradUf =
+                w*gradUp.patchInternalField()
+              + (1 - w)*gradUp.patchNeighbourField();
+            snGradU =
+                Up.snGrad(deltaCoeffs.boundaryField()[patchi])
+              + (corrVecs.boundaryField()[patchi] & gradUf);
+            pGrainPatch[patchi] =
+                w*pp.patchInternalField() + (1 - w)*pp.patchNeighbourField();
+        }
+        else
+        {
+            gradUf = gradUp;
+            snGradU = Up.snGrad();
+            pGrainPatch[patchi] = pp;
+        }
+
+        scalarField& gammaDotf = gammaDotPatch[patchi];
+        gammaDotf.setSize(nf.size());
+        forAll(nf, facei)
+        {
+            gammaDotf[facei] =
+                faceStrainRate(nf[facei], gradUf[facei], snGradU[facei]);
+        }
+    }
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::granularRheology::nu(const label patchi) const
+{
+    return eta_.boundaryField()[patchi]/bulkDensity();
+}
+
+
+void Foam::granularRheology::correct()
+{
+    updateGrainPressure();
+    update();
+}
+
+
+void Foam::granularRheology::correct(const volScalarField& pGrainUnclipped)
+{
+    pGrain_ = max(pGrainUnclipped, dimensionedScalar("pMin", dimPressure, pMin_));
+    pGrain_.correctBoundaryConditions();
+    update();
+}
+
+
+Foam::wordList Foam::granularRheology::keywords()
+{
+    return wordList
+    ({
+        "rheology", "frictionLaw", "regularisation", "d", "rhoS", "phi",
+        "pMin", "etaMax", "rhoAmbient", "pAmbient", "p", "gh", "writeFields"
+    });
+}
+
+
+bool Foam::granularRheology::read(const dictionary& dict)
+{
+    readShared(dict, type());
+    readModel(dict);
+    writeSummary(Info);
     return true;
 }
 
@@ -584,7 +665,11 @@ bool Foam::granularRheology::read(const dictionary& dict)
 void Foam::granularRheology::writeSummary(Ostream& os) const
 {
     os  << "granularRheology:" << nl
-        << "    friction law    ";
+        << "    rheology        " << type()
+        << (rheologyGiven_ ? "" : " (no keyword 'rheology': the default)")
+        << nl;
+    writeModelSummary(os);
+    os  << "    friction law    ";
     frictionLaw_->write(os);
     const Pair<scalar> wp = frictionLaw_->wellPosedRange();
     os  << nl << "    well posed for  " << wp.first() << " < I < "

@@ -9,22 +9,37 @@ Class
     Foam::granularRheology
 
 Description
-    The local mu(I) viscoplastic rheology of dense granular flows (GDR MiDi
-    2004; Jop, Forterre & Pouliquen, Nature 2006) evaluated on a mesh.
+    Abstract base of the run-time-selectable granular rheologies: the
+    viscoplastic laws of dense granular flows evaluated on a mesh. It owns
+    what every rheology shares: the pressure the grains feel (pGrain), the
+    velocity gradient, the strain rate, the friction law and regularisation,
+    the inertial number I, the friction coefficient muI carried, the
+    viscosity eta, the Drucker-Prager indicator yielded, the face viscosity
+    interface and the statistics. A rheology says how eta follows from them:
+    \verbatim
+        localMuI            eta = min(mu(I) pGrain/gammaDotR, etaMax), the
+                            local mu(I) law (GDR MiDi 2004; Jop, Forterre &
+                            Pouliquen, Nature 2006)
+        nonlocalFluidity    eta = min(pGrain/g, etaMax) with the granular
+                            fluidity g of a diffusion-reaction equation
+                            (Kamrin & Koval, PRL 2012; Kamrin & Henann, Soft
+                            Matter 2015)
+    \endverbatim
+    Adding a rheology is one new file pair deriving from this class.
 
-    From the velocity U and the pressure the grains feel, pGrain:
+    What they share, from the velocity U and pGrain:
     \verbatim
         gammaDot  = sqrt(2) |symm(grad U)|      (= |du/dz| in simple shear)
-        gammaDotR = regularisation(gammaDot)
+        gammaDotR = max(regularisation(gammaDot), ROOTVSMALL)
         I         = min(gammaDotR d/sqrt(pGrain/rhoS), IMax)
-        mu        = frictionLaw(I)
-        eta       = min(mu pGrain/gammaDotR, etaMax)      [Pa s]
         nu        = eta/(phi rhoS)                        [m2/s]
+        muI       = eta gammaDot/pGrain (the rheology's friction carried)
         yielded   = 1 where eta gammaDot >= mus pGrain (Drucker-Prager), else 0
     \endverbatim
     with d the grain diameter, rhoS the grain material density and phi the
     solid fraction, so that phi rhoS is the bulk density of the granular
-    phase: I uses rhoS, the kinematic viscosity the bulk density.
+    phase: I uses rhoS, the kinematic viscosity the bulk density. (For
+    localMuI, muI is mu(I) itself, as it has always been written.)
 
     The pressure the grains feel is the total pressure p (the solver's
     p = p_rgh + rho gh) less the hydrostatic pressure of the ambient fluid:
@@ -48,12 +63,14 @@ Description
     off) is not bounded: pGrain, I, mu and eta are NaN there, and so are
     the maxima of the statistics.
 
+    The keyword 'rheology' selects the rheology; without it the rheology is
+    localMuI, as before the family existed (the log says which is used).
     The dictionary may hold only the keywords of this class, of the selected
-    friction law and regularisation, and those of the other laws and
-    regularisations (the tutorials pass all of them through: they are listed
-    once on the log as unused, and their values must lie in the ranges their
-    own models give them); any other keyword is an error naming the closest
-    known one.
+    rheology, friction law and regularisation, and those of the other
+    rheologies, laws and regularisations (the tutorials pass all of them
+    through: they are listed once on the log as unused, and their values
+    must lie in the ranges their own models give them); any other keyword
+    is an error naming the closest known one.
 
     The fields pGrain, gammaDot, I, muI, eta and yielded are registered and
     written with the solver's fields when writeFields is on (default).
@@ -64,6 +81,7 @@ Usage
     \verbatim
     muICoeffs
     {
+        rheology        localMuI;       // or nonlocalFluidity (A, t0, ...)
         frictionLaw     JopPouliquen;   // or BarkerGray, ...
         mus             0.382;
         mu2             0.643;
@@ -99,6 +117,9 @@ SourceFiles
 #include "regularisation.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "coefficientList.H"
+#include "runTimeSelectionTables.H"
+#include "HashTable.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -133,11 +154,6 @@ private:
 
     // Private Data
 
-        const volVectorField& U_;
-
-        //- Name of the granular phase fraction ("" if unknown)
-        word alphaName_;
-
         //- Density of the ambient fluid used if the dictionary has none
         scalar rhoAmbientDefault_;
 
@@ -147,6 +163,54 @@ private:
         //- Keywords of the dictionary that the selected models do not read
         wordList unused_;
 
+        //- Whether the rheology keyword was given (for the summary)
+        bool rheologyGiven_;
+
+        scalar rhoAmbient_;
+        scalar pAmbient_;
+        word pName_;
+        word ghName_;
+
+        statistics stats_;
+
+
+    // Private Member Functions
+
+        //- pGrain from the solver's pressure, if it exists
+        void updateGrainPressure();
+
+        //- All fields from U and the current pGrain
+        void update();
+
+        //- Cell statistics of the current fields
+        void updateStatistics();
+
+        //- Strain rate of every value
+        static void strainRate(const tensorField& gradU, scalarField& gammaDot);
+
+        //- Make a registered scalar field (not written until read())
+        static volScalarField makeField
+        (
+            const word& name,
+            const fvMesh& mesh,
+            const dimensionSet& dims,
+            const scalar value
+        );
+
+        //- Read the coefficients every rheology shares and check the
+        //  dictionary's keywords for the rheology modelType
+        void readShared(const dictionary& dict, const word& modelType);
+
+
+protected:
+
+    // Protected Data
+
+        const volVectorField& U_;
+
+        //- Name of the granular phase fraction ("" if unknown)
+        word alphaName_;
+
         autoPtr<frictionLaw> frictionLaw_;
         autoPtr<regularisation> regularisation_;
 
@@ -155,10 +219,6 @@ private:
         scalar phi_;
         scalar pMin_;
         scalar etaMax_;
-        scalar rhoAmbient_;
-        scalar pAmbient_;
-        word pName_;
-        word ghName_;
 
         volScalarField pGrain_;
 
@@ -172,30 +232,8 @@ private:
         volScalarField eta_;
         volScalarField yielded_;
 
-        statistics stats_;
 
-
-    // Private Member Functions
-
-        //- The pointwise rheology on one set of values
-        void evaluate
-        (
-            const scalarField& gammaDot,
-            const scalarField& pGrain,
-            scalarField& I,
-            scalarField& mu,
-            scalarField& eta,
-            scalarField& yielded
-        ) const;
-
-        //- pGrain from the solver's pressure, if it exists
-        void updateGrainPressure();
-
-        //- All fields from U and the current pGrain
-        void update();
-
-        //- Cell statistics of the current fields
-        void updateStatistics();
+    // Protected Member Functions
 
         //- The strain rate sqrt(2) |symm(gradU)| of a velocity gradient
         static scalar strainRate(const tensor& gradU)
@@ -203,23 +241,89 @@ private:
             return sqrt(2.0)*mag(symm(gradU));
         }
 
-        //- The strain rate of every value
-        static void strainRate(const tensorField& gradU, scalarField& gammaDot);
-
-        //- Make a registered scalar field (not written until read())
-        static volScalarField makeField
+        //- The regularised strain rate, kept away from zero so that eta is
+        //  defined (and capped) in static zones for every regularisation; a
+        //  NaN rate is kept NaN
+        void regularisedStrainRate
         (
-            const word& name,
-            const fvMesh& mesh,
-            const dimensionSet& dims,
-            const scalar value
+            const scalarField& gammaDot,
+            scalarField& gammaDotR
+        ) const;
+
+        //- The inertial number of a regularised strain rate and pressure,
+        //  bounded at IMax
+        void inertialNumber
+        (
+            const scalarField& gammaDotR,
+            const scalarField& pGrain,
+            scalarField& I
+        ) const;
+
+        //- The face values of the strain rate and of pGrain of the last
+        //  update: the face velocity gradient is the linearly interpolated
+        //  cell gradient with its normal part replaced by the corrected
+        //  snGrad (the difference across the face plus the non-orthogonal
+        //  correction from the same gradient); pGrain is interpolated
+        //  linearly. Internal faces first, then each patch's.
+        void faceStrainRateAndPressure
+        (
+            scalarField& gammaDotf,
+            scalarField& pGrainf,
+            List<scalarField>& gammaDotPatch,
+            List<scalarField>& pGrainPatch
+        ) const;
+
+        //- A face field of viscosity dimensions, zero, to be filled
+        tmp<surfaceScalarField> newFaceViscosity() const;
+
+        //- Set I, muI, eta and yielded (cells and patches) from gammaDot_
+        //  and pGrain_ of this update; the rheology's own law
+        virtual void correctViscosity() = 0;
+
+        //- Read the rheology's own coefficients (after the shared ones)
+        virtual void readModel(const dictionary& dict) = 0;
+
+        //- Describe the rheology's own law on the log
+        virtual void writeModelSummary(Ostream& os) const = 0;
+
+        //- The keywords the rheology modelType reads beside the shared ones,
+        //  appended to allowed, and those of the other rheologies to
+        //  tolerated
+        static void rheologyKeywords
+        (
+            const word& modelType,
+            DynamicList<word>& allowed,
+            DynamicList<word>& tolerated
         );
+
+        //- Finish the construction of a rheology: its own coefficients, the
+        //  summary and the first update. Called by each rheology's
+        //  constructor, where its virtual functions are its own.
+        void construct(const dictionary& dict);
 
 
 public:
 
     //- Runtime type information
-    ClassName("granularRheology");
+    TypeName("granularRheology");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            granularRheology,
+            dictionary,
+            (
+                const dictionary& dict,
+                const volVectorField& U,
+                const word& alphaName,
+                const scalar rhoAmbient,
+                const wordList& ownerKeywords
+            ),
+            (dict, U, alphaName, rhoAmbient, ownerKeywords)
+        );
 
 
     // Static Data
@@ -228,22 +332,22 @@ public:
         //  where the pressure floor vanishes
         static constexpr scalar IMax = 1e100;
 
+        //- The rheology used where the dictionary names none
+        static const word defaultRheology;
+
 
     // Constructors
 
-        //- Construct from the rheology dictionary and the velocity.
-        //  alphaName: the granular phase fraction, for statistics;
-        //  rhoAmbient: density of the ambient fluid unless the
-        //  dictionary gives rhoAmbient; ownerKeywords: keywords of the
-        //  dictionary read by its owner (a phase dictionary holding the
-        //  coefficients), allowed beside the rheology's
+        //- Construct the shared part of the rheology modelType from the
+        //  rheology dictionary and the velocity (see New)
         granularRheology
         (
+            const word& modelType,
             const dictionary& dict,
             const volVectorField& U,
             const word& alphaName,
             const scalar rhoAmbient,
-            const wordList& ownerKeywords = wordList()
+            const wordList& ownerKeywords
         );
 
         //- No copy construct
@@ -251,6 +355,25 @@ public:
 
         //- No copy assignment
         void operator=(const granularRheology&) = delete;
+
+
+    // Selectors
+
+        //- The rheology named by the keyword 'rheology' of dict (localMuI
+        //  without it), from the rheology dictionary and the velocity.
+        //  alphaName: the granular phase fraction, for statistics;
+        //  rhoAmbient: density of the ambient fluid unless the dictionary
+        //  gives rhoAmbient; ownerKeywords: keywords of the dictionary read
+        //  by its owner (a phase dictionary holding the coefficients),
+        //  allowed beside the rheology's
+        static autoPtr<granularRheology> New
+        (
+            const dictionary& dict,
+            const volVectorField& U,
+            const word& alphaName,
+            const scalar rhoAmbient,
+            const wordList& ownerKeywords = wordList()
+        );
 
 
     //- Destructor
@@ -261,6 +384,14 @@ public:
 
         //- The keywords this class reads (without those of the models)
         static wordList keywords();
+
+        //- The word keywords of each rheology (beside its coefficients),
+        //  registered by the rheologies' source files
+        static HashTable<wordList>& optionsTable();
+
+        //- The scalar coefficients of each rheology, registered by the
+        //  rheologies' source files (granularInput::addCoefficients)
+        static HashTable<granularInput::coefficientList>& coefficientsTable();
 
 
         // Access
@@ -303,17 +434,12 @@ public:
             //- Kinematic viscosity of the granular phase, eta/(phi rhoS)
             tmp<volScalarField> nu() const;
 
-            //- Viscosity on the faces [Pa s], the same law evaluated with the
-            //  face strain rate and the interpolated pGrain. The face
-            //  velocity gradient is the interpolated cell gradient with its
-            //  normal part replaced by the difference across the face, so
-            //  that the stress a face carries follows mu(I) p of that face:
-            //  interpolating cell viscosities instead overestimates it where
-            //  eta varies steeply (near a yield surface, at a free surface).
-            //  Uses the velocity gradient of the last correct(), interpolated
-            //  linearly, and the corrected snGrad's non-orthogonal part from
-            //  the same gradient.
-            tmp<surfaceScalarField> etaFace() const;
+            //- Viscosity on the faces [Pa s], the rheology's law evaluated
+            //  with the face values of the last correct() (see each
+            //  rheology): interpolating cell viscosities instead
+            //  overestimates the stress a face carries where eta varies
+            //  steeply (near a yield surface, at a free surface)
+            virtual tmp<surfaceScalarField> etaFace() const = 0;
 
             //- Its values on a patch
             tmp<scalarField> nu(const label patchi) const;
@@ -337,10 +463,22 @@ public:
         // IO
 
             //- Re-read the dictionary: coefficients, law and regularisation
-            bool read(const dictionary& dict);
+            virtual bool read(const dictionary& dict);
 
             //- Describe the model on the log
             void writeSummary(Ostream& os) const;
+};
+
+
+//- Registers the word keywords Type::options() of the rheology Type on
+//  loading of the library, beside its addCoefficients object
+template<class Type>
+struct addRheologyOptions
+{
+    addRheologyOptions()
+    {
+        granularRheology::optionsTable().set(Type::typeName, Type::options());
+    }
 };
 
 

@@ -597,7 +597,8 @@ void Foam::granularInputChecks::checkControlDict(const dictionary& dict)
 void Foam::granularInputChecks::checkFvSolution
 (
     const dictionary& fvSolution,
-    const word& alphaName
+    const word& alphaName,
+    const wordList& rheologyFields
 )
 {
     const dictionary& pimple = fvSolution.subOrEmptyDict("PIMPLE");
@@ -748,7 +749,47 @@ void Foam::granularInputChecks::checkFvSolution
     {
         asymmetric.append(wordList({alphaName, alphaName + "Final"}));
     }
-    checkLinearSolvers(solvers, wordList({"p_rgh", "p_rghFinal"}), asymmetric);
+    // The rheology's own matrices are solved only with it selected: their
+    // entries are mandatory then, and checked before the first step
+    for (const word& field : rheologyFields)
+    {
+        const entry* e = solvers.findEntry(field, keyType::REGEX);
+        if (!e || !e->isDict())
+        {
+            granularInput::fail
+            (
+                solvers, field,
+                "sub-dictionary '" + field + "' (the linear solver of the"
+                " rheology's symmetric matrix, e.g. \"fluidity.*\" { solver"
+                " PCG; preconditioner DIC; tolerance 1e-12; relTol 0; }) is"
+                " missing"
+            );
+        }
+    }
+    wordList symmetric({"p_rgh", "p_rghFinal"});
+    symmetric.append(rheologyFields);
+    checkLinearSolvers(solvers, symmetric, asymmetric);
+}
+
+
+Foam::wordList Foam::granularInputChecks::rheologyFields
+(
+    const dictionary& transportProperties
+)
+{
+    const wordList phases(transportProperties.get<wordList>("phases"));
+    const dictionary& coeffs =
+        transportProperties.subDict(phases[0]).optionalSubDict("muICoeffs");
+    word rheology;
+    if
+    (
+        coeffs.readIfPresent("rheology", rheology)
+     && rheology == "nonlocalFluidity"
+    )
+    {
+        return wordList({"fluidity", "fluidityFinal"});
+    }
+    return wordList();
 }
 
 
@@ -873,15 +914,18 @@ void Foam::granularInputChecks::checkCase(const fileName& caseDir)
 {
     checkControlDict(readCaseFile(caseDir, "system/controlDict"));
 
-    const word alphaName
+    const dictionary transportProperties
     (
-        checkTransportProperties
-        (
-            readCaseFile(caseDir, "constant/transportProperties")
-        )
+        readCaseFile(caseDir, "constant/transportProperties")
     );
+    const word alphaName(checkTransportProperties(transportProperties));
 
-    checkFvSolution(readCaseFile(caseDir, "system/fvSolution"), alphaName);
+    checkFvSolution
+    (
+        readCaseFile(caseDir, "system/fvSolution"),
+        alphaName,
+        rheologyFields(transportProperties)
+    );
 
     checkGravity(readCaseFile(caseDir, "constant/g"));
 

@@ -250,12 +250,19 @@ public:
         static void checkApplication(const dictionary& controlDict);
 
         //- fvSolution: PIMPLE, the controls of the solver of alphaName and
-        //  every linear solver's tolerances and selections
+        //  every linear solver's tolerances and selections; also those of
+        //  the rheology's own symmetric matrices (the nonlocal fluidity's)
         static void checkFvSolution
         (
             const dictionary& fvSolution,
-            const word& alphaName
+            const word& alphaName,
+            const wordList& rheologyFields = wordList()
         );
+
+        //- The fields whose matrices the granular phase's rheology solves
+        //  (fluidity and fluidityFinal for nonlocalFluidity), from
+        //  transportProperties as checkTransportProperties accepted it
+        static wordList rheologyFields(const dictionary& transportProperties);
 
         //- transportProperties: the phases' densities and Newtonian
         //  viscosities. Returns the name of the granular phase fraction,

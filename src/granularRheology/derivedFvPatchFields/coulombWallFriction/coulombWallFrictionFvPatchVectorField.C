@@ -9,6 +9,7 @@ License
 #include "coulombWallFrictionFvPatchVectorField.H"
 #include "granularInput.H"
 #include "volFields.H"
+#include "surfaceFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -174,6 +175,24 @@ coulombWallFrictionFvPatchVectorField
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::coulombWallFrictionFvPatchVectorField::setWallViscosity
+(
+    const volVectorField& U,
+    const volScalarField& mu,
+    surfaceScalarField& muf
+)
+{
+    forAll(muf.boundaryField(), patchi)
+    {
+        if (isA<coulombWallFrictionFvPatchVectorField>(U.boundaryField()[patchi]))
+        {
+            muf.boundaryFieldRef()[patchi] =
+                mu.boundaryField()[patchi].patchInternalField();
+        }
+    }
+}
+
 
 Foam::wordList Foam::coulombWallFrictionFvPatchVectorField::keywords()
 {

@@ -82,6 +82,8 @@ SourceFiles
 #define coulombWallFrictionFvPatchVectorField_H
 
 #include "partialSlipFvPatchFields.H"
+#include "volFieldsFwd.H"
+#include "surfaceFieldsFwd.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -194,6 +196,19 @@ public:
 
         //- The keywords of the entry of a patch: this condition's and the
         //  generic ones of every patch field (type, patchType, value)
+        //- Set the face viscosity muf of every coulombWallFriction patch
+        //  of U to its wall cells' viscosity mu. The wall converts its
+        //  stress muW pGrain into a slip velocity with the viscosity of the
+        //  wall flux, which must not depend on the wall's own shear rate: a
+        //  viscosity mu(I) p/gammaDot of the wall face would make the wall
+        //  stress mu(I) p whatever the slip
+        static void setWallViscosity
+        (
+            const volVectorField& U,
+            const volScalarField& mu,
+            surfaceScalarField& muf
+        );
+
         static wordList keywords();
 
         scalar muW() const { return muW_; }

@@ -94,6 +94,18 @@ public:
             return mus_;
         }
 
+        //- The friction at large I
+        scalar limitingFriction() const
+        {
+            return mu2_;
+        }
+
+        //- The inertial number scale
+        scalar inertialNumberScale() const
+        {
+            return I0_;
+        }
+
         virtual void mu
         (
             const scalarField& I,

@@ -104,7 +104,7 @@ void Foam::viscosityModels::muI::checkDensity
         "bulk density of the granular phase",
         granularInput::range::between(0, 1e5, false, true)
     );
-    const scalar bulk = rheology_.bulkDensity();
+    const scalar bulk = rheology_->bulkDensity();
 
     if (mag(rho - bulk) > 1e-6*bulk)
     {
@@ -133,11 +133,14 @@ Foam::viscosityModels::muI::muI
     viscosityModel(name, viscosityProperties, U, phi),
     rheology_
     (
+        granularRheology::New
+        (
         coeffs(viscosityProperties),
         U,
         IOobject::groupName("alpha", viscosityProperties.dictName()),
         otherPhaseDensity(viscosityProperties),
         phaseKeywords(viscosityProperties)
+        )
     )
 {
     checkDensity(viscosityProperties);
@@ -146,11 +149,30 @@ Foam::viscosityModels::muI::muI
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+const Foam::granularRheology& Foam::viscosityModels::muI::rheology
+(
+    const viscosityModel& model,
+    const word& phaseName
+)
+{
+    const auto* granular = dynamic_cast<const muI*>(&model);
+    if (!granular)
+    {
+        FatalIOErrorInFunction(model.viscosityProperties())
+            << "The granular phase '" << phaseName << "' (the first of"
+            << " 'phases') must use transportModel " << typeName << ", not "
+            << model.type() << ", in "
+            << model.viscosityProperties().name() << exit(FatalIOError);
+    }
+    return granular->rheology();
+}
+
+
 bool Foam::viscosityModels::muI::read(const dictionary& viscosityProperties)
 {
     viscosityModel::read(viscosityProperties);
     phaseKeywords(viscosityProperties);
-    rheology_.read(coeffs(viscosityProperties));
+    rheology_->read(coeffs(viscosityProperties));
     checkDensity(viscosityProperties);
     return true;
 }

@@ -9,9 +9,10 @@ Class
     Foam::viscosityModels::muI
 
 Description
-    The mu(I) granular rheology as an incompressible viscosityModel, so that
-    stock two-phase solvers (interFoam) and granularInterFoam use the same
-    granularRheology with the same input.
+    The granular rheologies (granularRheology: localMuI, nonlocalFluidity,
+    selected by the keyword 'rheology') as an incompressible viscosityModel,
+    so that stock two-phase solvers (interFoam) and granularInterFoam use the
+    same rheology with the same input.
 
     The kinematic viscosity is eta/(phi rhoS); the phase's 'rho' must equal
     phi rhoS (checked to 1e-6). Beside muICoeffs the phase dictionary may
@@ -30,6 +31,7 @@ Usage
         transportModel  muI;
         muICoeffs
         {
+            rheology        localMuI;       // or nonlocalFluidity
             frictionLaw     JopPouliquen;
             mus             0.382;
             mu2             0.643;
@@ -82,7 +84,7 @@ class muI
 {
     // Private Data
 
-        granularRheology rheology_;
+        autoPtr<granularRheology> rheology_;
 
 
     // Private Member Functions
@@ -127,22 +129,31 @@ public:
 
         const granularRheology& rheology() const
         {
-            return rheology_;
+            return *rheology_;
         }
+
+        //- The rheology of a phase's viscosity model, which must be muI: a
+        //  FatalIOError naming the phase and transportProperties otherwise
+        //  (for a solver that needs the granular phase's rheology)
+        static const granularRheology& rheology
+        (
+            const viscosityModel& model,
+            const word& phaseName
+        );
 
         virtual tmp<volScalarField> nu() const override
         {
-            return rheology_.nu();
+            return rheology_->nu();
         }
 
         virtual tmp<scalarField> nu(const label patchi) const override
         {
-            return rheology_.nu(patchi);
+            return rheology_->nu(patchi);
         }
 
         virtual void correct() override
         {
-            rheology_.correct();
+            rheology_->correct();
         }
 
         virtual bool read(const dictionary& viscosityProperties) override;
