@@ -314,10 +314,31 @@ SILO = CaseSchema(
     cells=_silo_cells, cell_keywords=("W", "H", "headroom", "dx"),
     cross_checks=(_mu2_above_mus, _silo_geometry))
 
+def _slope_above_mus(s: Mapping[str, object]) -> list[str]:
+    """The nonlocal h_stop (pi/2) A d/sqrt(tan(theta) - mus) exists only above atan(mus)."""
+    theta, mus = float(s["theta"]), float(s["mus"])  # type: ignore[arg-type]
+    if math.tan(math.radians(theta)) > mus:
+        return []
+    return [f"keyword 'theta' must be above atan(mus) = {math.degrees(math.atan(mus)):.4g} deg "
+            f"(h_stop is defined for tan(theta) > mus only), got {theta:g}"]
+
+
+#: Two layers of depths hBelow and hAbove (in units of the nonlocal h_stop), each a
+#: 1D column of nz cells: the nonlocal fluidity only (the local law has no h_stop)
+NONLOCAL_HSTOP = CaseSchema(
+    entries={**SLOPE, "hBelow": Number(0.0, 1.0, high_closed=False, unit="h_stop"),
+             "hAbove": Number(1.0, 100.0, unit="h_stop"), **RHEOLOGY,
+             **{**RHEOLOGY_MODELS, "rheology": Word(("nonlocalFluidity",)),
+                "A": Number(0.0, 100.0)},
+             **AMBIENT, "nz": CELLS, "nzAir": CELLS, "nx": CELLS, **TIME},
+    cells=_layers, cell_keywords=("nx", "nz", "nzAir"),
+    cross_checks=(_mu2_above_mus, _slope_above_mus))
+
 #: The schema of each tutorial, by case kind (the tutorial's folder name)
 SCHEMAS: dict[str, CaseSchema] = {
     "inclinedPlane": INCLINED_PLANE, "SSH": SSH, "SSH3D": SSH3D,
     "holyoakeChute38": CHUTE, "columnCollapse": COLUMN_COLLAPSE, "silo": SILO,
+    "nonlocalHstop": NONLOCAL_HSTOP,
 }
 
 

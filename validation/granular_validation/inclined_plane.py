@@ -150,6 +150,8 @@ def main(argv: list[str] | None = None) -> int:
                         help=f"largest relative L2 error of u (default {U_L2_TOLERANCE:g})")
     parser.add_argument("--no-plot", action="store_true")
     args = parser.parse_args(argv)
+    if str(read_case_settings(args.case).get("rheology", "localMuI")) == "nonlocalFluidity":
+        return _main_nonlocal(args.case, args.time)
     result, table = evaluate(args.case, args.time)
     checks = [report.Check("relative L2 error of u against Bagnold", result.u_l2, args.tolerance)]
     if not args.no_plot:
@@ -159,6 +161,54 @@ def main(argv: list[str] | None = None) -> int:
           f"max {result.u_max:.3e}, p {result.p_l2:.3e}, I {result.I_l2:.3e}; "
           f"u(h) {result.u_surface:.5f} m/s (exact {result.u_surface_exact:.5f})")
     return report.conclude(checks, args.case / "validation")
+
+
+#: The nonlocal layer's surface velocity against its local law's Bagnold velocity, less
+#: the leading-order deficit of the base's boundary layer (flow_rule.ngf_thick_layer_deficit),
+#: from h = NONLOCAL_THICK h_stop on: within this relative tolerance (measured -1.0 % at
+#: 20 d, 25 deg; the formula is first order in h_stop/h)
+NONLOCAL_RATIO_TOLERANCE = 0.03
+NONLOCAL_THICK = 5.0
+
+
+def _main_nonlocal(case: Path, time: str | None) -> int:
+    """A layer of the nonlocal fluidity: below h_stop it stops (its surface velocity falls
+    to the viscosity cap's creep); above it flows, and from NONLOCAL_THICK h_stop on its
+    surface velocity is its local law's Bagnold velocity less the base's boundary-layer
+    deficit (doc/theory.md §2.6, doc/validation.md)."""
+    from . import flow_rule
+
+    settings = read_case_settings(case)
+    theta, h, d = (math.radians(float(settings["theta"])), float(settings["h"]),
+                   float(settings["d"]))
+    A, mus = float(settings["A"]), float(settings["mus"])
+    law = str(settings.get("localFluidity", "linear"))
+    profile = foamio.read_sets(case, "profile", time=time)
+    t_used = time if time is not None else foamio.latest_time(case / "postProcessing" / "profile")
+    z = profile["z"].to_numpy()
+    u = profile["U_0"].to_numpy()[z < h]
+    u_surface = float(u[-1])
+    creep = cap_creep(settings)
+    h_stop = float(analytic.ngf_h_stop(theta, A=A, d=d, mus=mus)) if math.tan(theta) > mus \
+        else math.inf
+    print(f"nonlocal fluidity ({law}), t {float(t_used):g} s: h = {h / d:.3g} d, h_stop = "
+          f"{h_stop / d:.3g} d; u(h) {u_surface:.5g} m/s (the cap's creep {creep:.3g} m/s)")
+    if h < h_stop:
+        checks = [report.Check("below h_stop: u(h) at most 10 times the cap's creep",
+                               bool(u_surface <= 10 * creep))]
+    else:
+        u_local = flow_rule.bagnold_velocity_of_law(h, settings, law)
+        ratio = u_surface / u_local
+        checks = [report.Check("above h_stop: u(h) above 10 times the cap's creep",
+                               bool(u_surface > 10 * creep))]
+        if h >= NONLOCAL_THICK * h_stop:
+            expected = 1 - flow_rule.ngf_thick_layer_deficit(theta, h, A=A, d=d, mus=mus)
+            print(f"u(h)/u_Bagnold of the local law {ratio:.4f}, leading-order "
+                  f"1 - 1.211 h_stop/h = {expected:.4f}")
+            checks.append(report.Check(
+                "u(h)/u_Bagnold against 1 - (3/pi)(3 - sqrt 3) h_stop/h, relative",
+                ratio / expected - 1, NONLOCAL_RATIO_TOLERANCE))
+    return report.conclude(checks, Path(case) / "validation")
 
 
 if __name__ == "__main__":

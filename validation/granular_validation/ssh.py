@@ -344,6 +344,8 @@ def main(argv: list[str] | None = None) -> int:
               f"m/s at the centre, {result3.u_surface_wall:.4f} at the wall cell, quasi-2D "
               f"{result3.u_surface_quasi2d:.4f}; {'steady' if result3.steady else 'NOT steady'}")
         return report.conclude(checks, args.case / "validation")
+    if str(read_case_settings(args.case).get("rheology", "localMuI")) == "nonlocalFluidity":
+        return _main_nonlocal(args.case, args.time)
     result, table = evaluate(args.case, args.time)
     checks = [report.Check("relative L2 error of u against the semi-analytic solution",
                            result.u_l2, args.tolerance),
@@ -358,6 +360,25 @@ def main(argv: list[str] | None = None) -> int:
           f"max u below hc {result.static_zone_max_u:.2e} m/s; "
           f"{'steady' if result.steady else 'NOT steady'}")
     return report.conclude(checks, args.case / "validation")
+
+
+def _main_nonlocal(case: Path, time: str | None) -> int:
+    """The nonlocal fluidity's heap flow: no semi-analytic profile, but the tail below hc,
+    whose fluidity is an Airy function of length l = (A^2 d^2 W/muW)^(1/3) (doc/theory.md
+    §2.6): the fitted length within creep.TAIL_TOLERANCE of l."""
+    from . import creep
+
+    tail = creep.fit_tail(case, time)
+    checks = [report.Check("relative error of the tail length against (A²d²W/μw)^(1/3)",
+                           tail.error, creep.TAIL_TOLERANCE),
+              report.Check("steady: the tail length within 1e-3 of the previous write's",
+                           bool(abs(tail.change_last_write) <= 1e-3))]
+    print(f"nonlocal fluidity, nz {tail.nz}: tail length {tail.l_over_d:.4f} d fitted "
+          f"(origin where mu = mus, {tail.y0_over_d:.3f} d; hc {tail.hc_over_d:.3f} d), "
+          f"{tail.l_formula_over_d:.4f} d formula ({tail.error:+.2%}); free origin "
+          f"{tail.l_free_over_d:.4f} d ({tail.error_free:+.2%}); change since the previous "
+          f"write {tail.change_last_write:+.1e}")
+    return report.conclude(checks, Path(case) / "validation")
 
 
 if __name__ == "__main__":

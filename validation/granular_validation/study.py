@@ -49,16 +49,19 @@ def prepare(tutorial: Path, case: Path, settings: dict[str, str]) -> Path:
 
 
 def run_solver(case: Path, solver: str = "granularInterFoam") -> Path:
-    """Run ``solver`` in ``case`` with PyFoam's BasicRunner; raise if it failed."""
+    """Run ``solver`` in ``case`` with PyFoam's BasicRunner; raise if it failed.
+
+    A run that did not reach OpenFOAM's closing ``End`` failed too: PyFoam reports an
+    executable that could not start (being relinked, say) as a run without error."""
     from PyFoam.Execution.BasicRunner import BasicRunner
 
     runner = BasicRunner(argv=[solver, "-case", str(case)], silent=True, logname=f"log.{solver}",
                          echoCommandLine=False)
     runner.start()
-    if not runner.runOK() or runner.fatalError:
-        log = case / f"log.{solver}.logfile"
-        tail = log.read_text()[-2000:] if log.is_file() else ""
-        raise FoamOutputError(f"{solver} failed in {case}:\n{tail}")
+    log = case / f"log.{solver}.logfile"
+    text = log.read_text() if log.is_file() else ""
+    if not runner.runOK() or runner.fatalError or "\nEnd" not in text:
+        raise FoamOutputError(f"{solver} failed in {case}:\n{text[-2000:]}")
     return case
 
 

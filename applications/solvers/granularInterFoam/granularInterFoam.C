@@ -178,6 +178,15 @@ int main(int argc, char *argv[])
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
+    if (!adjustTimeStep && runTime.deltaTValue() > rheology.maxDeltaT())
+    {
+        WarningInFunction
+            << "The fixed time step " << runTime.deltaTValue() << " s is above"
+            << " the rheology's bound " << rheology.maxDeltaT() << " s (the"
+            << " nonlocal fluidity's t0): the fluidity and the velocity may"
+            << " oscillate" << nl << endl;
+    }
+
     Info<< "\nStarting time loop\n" << endl;
 
     runProgress progress(runTime, controls.progressInterval());
@@ -185,6 +194,10 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         #include "readTimeControls.H"
+
+        // The rheology's own bound (the nonlocal fluidity's t0; none for
+        // localMuI)
+        maxDeltaT = min(maxDeltaT, rheology.maxDeltaT());
         #include "CourantNo.H"
         #include "alphaCourantNo.H"
         #include "setDeltaT.H"

@@ -271,12 +271,19 @@ void Foam::granularRheology::readShared
     }
 
     rheologyGiven_ = dict.found("rheology", keyType::LITERAL);
-    if (rheologyGiven_ && selectedName<granularRheology>(dict, "rheology") != modelType)
+    const word named
+    (
+        rheologyGiven_
+      ? selectedName<granularRheology>(dict, "rheology")
+      : defaultRheology
+    );
+    if (named != modelType)
     {
         fail
         (
             dict, "rheology",
-            "keyword 'rheology' names " + dict.get<word>("rheology")
+            "keyword 'rheology' names " + named
+          + (rheologyGiven_ ? "" : " (the default, without the keyword)")
           + " but the running rheology is " + modelType
           + ": the rheology cannot change during a run"
         );

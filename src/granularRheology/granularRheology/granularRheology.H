@@ -444,6 +444,14 @@ public:
             //- Its values on a patch
             tmp<scalarField> nu(const label patchi) const;
 
+            //- The largest time step the rheology's own dynamics allow
+            //  (GREAT: none; nonlocalFluidity: its relaxation time t0),
+            //  which granularInterFoam takes as a bound of its time step
+            virtual scalar maxDeltaT() const
+            {
+                return GREAT;
+            }
+
             const statistics& stats() const { return stats_; }
 
             //- The keywords of the dictionary no selected model reads

@@ -760,15 +760,14 @@ void Foam::granularInputChecks::checkFvSolution
             (
                 solvers, field,
                 "sub-dictionary '" + field + "' (the linear solver of the"
-                " rheology's symmetric matrix, e.g. \"fluidity.*\" { solver"
-                " PCG; preconditioner DIC; tolerance 1e-12; relTol 0; }) is"
-                " missing"
+                " rheology's matrix, asymmetric, e.g. \"fluidity.*\" { solver"
+                " smoothSolver; smoother GaussSeidel; tolerance 1e-10;"
+                " relTol 0; }) is missing"
             );
         }
     }
-    wordList symmetric({"p_rgh", "p_rghFinal"});
-    symmetric.append(rheologyFields);
-    checkLinearSolvers(solvers, symmetric, asymmetric);
+    asymmetric.append(rheologyFields);
+    checkLinearSolvers(solvers, wordList({"p_rgh", "p_rghFinal"}), asymmetric);
 }
 
 

@@ -251,7 +251,8 @@ public:
 
         //- fvSolution: PIMPLE, the controls of the solver of alphaName and
         //  every linear solver's tolerances and selections; also those of
-        //  the rheology's own symmetric matrices (the nonlocal fluidity's)
+        //  the rheology's own matrices (the nonlocal fluidity's, asymmetric:
+        //  it is advected)
         static void checkFvSolution
         (
             const dictionary& fvSolution,

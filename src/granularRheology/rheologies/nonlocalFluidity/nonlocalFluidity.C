@@ -12,8 +12,10 @@ License
 #include "granularInputSelect.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fvm.H"
+#include "fvc.H"
 #include "fvMatrices.H"
 #include "linear.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -90,11 +92,12 @@ void Foam::granularRheologies::nonlocalFluidity::checkFluidity() const
 
     if (g_.dimensions() != dimless/dimTime)
     {
+        OStringStream got;
+        got << g_.dimensions();
         refuse
         (
             "keyword 'dimensions' must be [0 0 -1 0 0 0 0] (1/s), got "
-          + Foam::name(g_.dimensions().values()[dimensionSet::TIME])
-          + " for time and the dimensions written"
+          + got.str()
         );
     }
 
@@ -282,6 +285,17 @@ void Foam::granularRheologies::nonlocalFluidity::solveFluidity
       + source
       - fvm::Sp(rate, g_)
     );
+
+    // The material rate: t0 (dg/dt + U.grad(g)), the advection in the
+    // non-conservative form div(phi g) - g div(phi), with the solver's
+    // volumetric flux (none in a case without one: the test application)
+    const auto* phiPtr = mesh.findObject<surfaceScalarField>("phi");
+    if (phiPtr)
+    {
+        const dimensionedScalar t0("t0", dimTime, t0_);
+        gEqn += t0*(fvm::div(*phiPtr, g_) - fvm::Sp(fvc::div(*phiPtr), g_));
+    }
+
     gEqn.solve();
     ++nSolves_;
 
@@ -319,7 +333,8 @@ void Foam::granularRheologies::nonlocalFluidity::evaluate
         const scalar e = pGrain[i]/gEff;
         eta[i] = (std::isnan(e) || e < etaMax_) ? e : etaMax_;
         const scalar tau = eta[i]*gammaDot[i];
-        mu[i] = pGrain[i] > 0 ? tau/pGrain[i] : 0;
+        mu[i] =
+            (std::isnan(pGrain[i]) || pGrain[i] > 0) ? tau/pGrain[i] : 0;
         yielded[i] = (!std::isnan(e) && tau >= mus_*pGrain[i]) ? 1 : 0;
     }
 }
@@ -337,7 +352,7 @@ void Foam::granularRheologies::nonlocalFluidity::correctViscosity()
 
         // From the first time step on (not on construction, which sees the
         // fluidity read), once per call: each outer corrector
-        if (U_.mesh().time().timeIndex() != solvedTimeIndex_)
+        if (U_.mesh().time().timeIndex() != constructionTimeIndex_)
         {
             solveFluidity(gammaDotR, I_.primitiveField());
         }
@@ -363,11 +378,17 @@ void Foam::granularRheologies::nonlocalFluidity::correctViscosity()
             gammaDotR, pGrain_.boundaryField()[patchi],
             I_.boundaryFieldRef()[patchi]
         );
+        // On a wall the wall cell's fluidity, as etaFace() takes its
+        // factor: the boundary value is the condition the diffusion sees
+        // (g = 0 on walls), whose viscosity etaMax would pin the wall cell
+        // where the patch viscosity enters the stress (interpolated cell
+        // viscosities, stock interFoam)
+        const fvPatchScalarField& gp = g_.boundaryField()[patchi];
         evaluate
         (
             gammaDot,
             pGrain_.boundaryField()[patchi],
-            g_.boundaryField()[patchi],
+            gp.coupled() ? scalarField(gp) : gp.patchInternalField()(),
             muI_.boundaryFieldRef()[patchi],
             eta_.boundaryFieldRef()[patchi],
             yielded_.boundaryFieldRef()[patchi]
@@ -450,7 +471,8 @@ void Foam::granularRheologies::nonlocalFluidity::writeModelSummary
         << localFluidityTypeNames[localFluidity_] << nl
         << "                    xi = A d/sqrt|mu - mus|, h_stop = "
         << constant::mathematical::piByTwo*A_ << " d/sqrt(tan(theta) - "
-        << mus_ << ") (g = 0 at the base)" << nl;
+        << mus_ << ") (g = 0 at the base)" << nl
+        << "                    time step at most t0 (granularInterFoam)" << nl;
 }
 
 
@@ -474,7 +496,7 @@ Foam::granularRheologies::nonlocalFluidity::nonlocalFluidity
     I0_(0),
     b_(0),
     g_(fluidityIO(U.mesh()), U.mesh()),
-    solvedTimeIndex_(U.mesh().time().timeIndex()),
+    constructionTimeIndex_(U.mesh().time().timeIndex()),
     nSolves_(0)
 {
     checkFluidity();

@@ -38,8 +38,8 @@ Description
         JopPouliquen:  gammaDotR (1 + I/I0)  - (mus + mu2 I/I0) g
     \endverbatim
     with I the inertial number of the current velocity. The equation is
-    solved implicitly for g (fvScalarMatrix: Euler or the case's ddt scheme,
-    implicit Laplacian, implicit sink), once in each call of correct() of a
+    solved implicitly for g (fvScalarMatrix: the case's ddt scheme, Euler in
+    the tutorials; implicit Laplacian, implicit sink), once in each call of correct() of a
     new time step (each PIMPLE outer corrector), after the strain rate and
     pGrain of that corrector. The viscosity cap is the floor g >= pGrain/
     etaMax applied after each solve: where the fluidity would fall below it,
@@ -67,7 +67,27 @@ Description
     localMuI: face strain rate, interpolated pGrain) times the nonlocal
     factor g_loc/g interpolated from the cells (on a wall, the wall cell's),
     capped at etaMax: where the fluidity is local (A = 0, or a homogeneous
-    flow) it is localMuI's.
+    flow) it is localMuI's. Its face stress does not follow the face strain
+    rate where the fluidity is at the cap's floor or nonlocal (the factor
+    holds the cells' strain rates): there an odd-even velocity mode is
+    weakly damped, and the friction carried (muI) alternates from cell to
+    cell in stopped layers and near the free surface of thin ones. Two
+    alternatives were tried and were worse: the face's local fluidity plus
+    the cells' excess g - g_loc (the face stress then falls with the face
+    strain rate where g < g_loc, which grew the mode), and a factor 0 in
+    capped cells (the mode stayed, the source of g seeing the cells'
+    strain rates).
+
+    The time step: the fluidity and the velocity are coupled through the
+    strain rate of the last corrector, which at steps above t0 oscillated
+    near h_stop and at the start of thin layers; maxDeltaT() returns t0,
+    which granularInterFoam takes as a bound of its adjustable time step
+    (with a fixed one it warns; near h_stop, t0/4 is safer: set maxDeltaT).
+
+    dg/dt is the material rate: the fluidity is advected with the solver's
+    volumetric flux 'phi' (scheme div(phi,fluidity) in fvSchemes; upwind in
+    the tutorials, which keeps g >= 0), as U.grad(g) = div(phi g) -
+    g div(phi). In the parallel steady flows validated here it vanishes.
 
     What it leaves out: the fluidity has no inertia of its own beyond the
     relaxation time t0, which is numerical (results of steady and slow
@@ -100,7 +120,9 @@ Usage
             atmosphere  { type zeroGradient; }
         }
     \endverbatim
-    and a solver for 'fluidity' in system/fvSolution (symmetric: PCG).
+    a solver for 'fluidity' in system/fvSolution (the advection makes the
+    matrix asymmetric: smoothSolver with GaussSeidel, or PBiCGStab) and
+    div(phi,fluidity) in system/fvSchemes (e.g. Gauss upwind).
 
 SourceFiles
     nonlocalFluidity.C
@@ -163,9 +185,10 @@ private:
         //- The granular fluidity [1/s]
         volScalarField g_;
 
-        //- Time index of the last solve of g: the construction's, so that
-        //  the first solve is that of the first time step
-        label solvedTimeIndex_;
+        //- Time index of the construction: g is solved in every correct()
+        //  of a later time index (each outer corrector), not on
+        //  construction, which sees the fluidity read
+        label constructionTimeIndex_;
 
         //- Fluidity equation solves so far (for the tests and the log)
         label nSolves_;
@@ -267,6 +290,12 @@ public:
         scalar b() const { return b_; }
 
         virtual tmp<surfaceScalarField> etaFace() const override;
+
+        //- The relaxation time t0: steps above it oscillated
+        virtual scalar maxDeltaT() const override
+        {
+            return t0_;
+        }
 };
 
 
