@@ -761,7 +761,7 @@ void Foam::granularInputChecks::checkFvSolution
                 solvers, field,
                 "sub-dictionary '" + field + "' (the linear solver of the"
                 " rheology's matrix, asymmetric, e.g. \"fluidity.*\" { solver"
-                " smoothSolver; smoother GaussSeidel; tolerance 1e-10;"
+                " smoothSolver; smoother DILU; tolerance 1e-10;"
                 " relTol 0; }) is missing"
             );
         }

@@ -121,7 +121,7 @@ Usage
         }
     \endverbatim
     a solver for 'fluidity' in system/fvSolution (the advection makes the
-    matrix asymmetric: smoothSolver with GaussSeidel, or PBiCGStab) and
+    matrix asymmetric: smoothSolver with the DILU smoother, or PBiCGStab) and
     div(phi,fluidity) in system/fvSchemes (e.g. Gauss upwind).
 
 SourceFiles
