@@ -52,10 +52,12 @@ Foam::volScalarField Foam::granularRheology::makeField
 }
 
 
-void Foam::granularRheology::regularisedStrainRate
+void Foam::granularRheology::rateAndInertialNumber
 (
     const scalarField& gammaDot,
-    scalarField& gammaDotR
+    const scalarField& pGrain,
+    scalarField& gammaDotR,
+    scalarField& I
 ) const
 {
     // A NaN strain rate or pressure (a flow that blew up, with
@@ -63,6 +65,7 @@ void Foam::granularRheology::regularisedStrainRate
     // it shows in the fields: each bound is max() or min() for every other
     // value, tested for NaN first (an ordered comparison with NaN would trap
     // where traps are on).
+    gammaDotR.setSize(gammaDot.size());
     regularisation_->strainRate(gammaDot, gammaDotR);
     forAll(gammaDotR, i)
     {
@@ -71,20 +74,12 @@ void Foam::granularRheology::regularisedStrainRate
             gammaDotR[i] = ROOTVSMALL;
         }
     }
-}
 
-
-void Foam::granularRheology::inertialNumber
-(
-    const scalarField& gammaDotR,
-    const scalarField& pGrain,
-    scalarField& I
-) const
-{
     // Operation for operation the field algebra gammaDotR*d/sqrt(pGrain/rhoS),
     // so the values are those of that algebra; where the quotient would
     // exceed IMax (a vanishing pressure floor: overflow or division by zero)
     // it is not formed
+    I.setSize(gammaDot.size());
     forAll(I, i)
     {
         const scalar num = gammaDotR[i]*d_;
@@ -418,15 +413,7 @@ Foam::granularRheology::granularRheology
     pGrain_(makeField("pGrain", U.mesh(), dimPressure, 0)),
     gradU_
     (
-        IOobject
-        (
-            "granularRheology:gradU",
-            U.mesh().time().timeName(),
-            U.mesh(),
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
+        scratchIO("granularRheology:gradU", U.mesh()),
         U.mesh(),
         dimensionedTensor("gradU", dimless/dimTime, Zero)
     ),
@@ -483,6 +470,13 @@ Foam::HashTable<Foam::wordList>& Foam::granularRheology::optionsTable()
 }
 
 
+Foam::HashTable<Foam::wordList>& Foam::granularRheology::solvedFieldsTable()
+{
+    static HashTable<wordList> table;
+    return table;
+}
+
+
 Foam::HashTable<Foam::granularInput::coefficientList>&
 Foam::granularRheology::coefficientsTable()
 {
@@ -509,15 +503,7 @@ Foam::granularRheology::newFaceViscosity() const
     const fvMesh& mesh = U_.mesh();
     return tmp<surfaceScalarField>::New
     (
-        IOobject
-        (
-            "etaf",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
+        scratchIO("etaf", mesh),
         mesh,
         dimensionedScalar("etaf", eta_.dimensions(), 0)
     );

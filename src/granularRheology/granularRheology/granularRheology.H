@@ -241,21 +241,16 @@ protected:
             return sqrt(2.0)*mag(symm(gradU));
         }
 
-        //- The regularised strain rate, kept away from zero so that eta is
-        //  defined (and capped) in static zones for every regularisation; a
-        //  NaN rate is kept NaN
-        void regularisedStrainRate
+        //- The regularised strain rate of gammaDot, kept away from zero so
+        //  that eta is defined (and capped) in static zones for every
+        //  regularisation, and the inertial number of it and pGrain,
+        //  bounded at IMax; a NaN rate or pressure is kept NaN. The
+        //  results are sized here.
+        void rateAndInertialNumber
         (
             const scalarField& gammaDot,
-            scalarField& gammaDotR
-        ) const;
-
-        //- The inertial number of a regularised strain rate and pressure,
-        //  bounded at IMax
-        void inertialNumber
-        (
-            const scalarField& gammaDotR,
             const scalarField& pGrain,
+            scalarField& gammaDotR,
             scalarField& I
         ) const;
 
@@ -272,6 +267,21 @@ protected:
             List<scalarField>& gammaDotPatch,
             List<scalarField>& pGrainPatch
         ) const;
+
+        //- The IOobject of a field for the rheology's own use: at the
+        //  current time, neither read nor written, not registered
+        static IOobject scratchIO(const word& name, const fvMesh& mesh)
+        {
+            return IOobject
+            (
+                name,
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            );
+        }
 
         //- A face field of viscosity dimensions, zero, to be filled
         tmp<surfaceScalarField> newFaceViscosity() const;
@@ -389,6 +399,10 @@ public:
         //  registered by the rheologies' source files
         static HashTable<wordList>& optionsTable();
 
+        //- The fields whose matrices each rheology solves (the entries
+        //  system/fvSolution must give it), registered likewise
+        static HashTable<wordList>& solvedFieldsTable();
+
         //- The scalar coefficients of each rheology, registered by the
         //  rheologies' source files (granularInput::addCoefficients)
         static HashTable<granularInput::coefficientList>& coefficientsTable();
@@ -478,14 +492,19 @@ public:
 };
 
 
-//- Registers the word keywords Type::options() of the rheology Type on
-//  loading of the library, beside its addCoefficients object
+//- Registers the word keywords Type::options() and the solved fields
+//  Type::solvedFields() of the rheology Type on loading of the library,
+//  beside its addCoefficients object
 template<class Type>
-struct addRheologyOptions
+struct addRheologyDeclarations
 {
-    addRheologyOptions()
+    addRheologyDeclarations()
     {
         granularRheology::optionsTable().set(Type::typeName, Type::options());
+        granularRheology::solvedFieldsTable().set
+        (
+            Type::typeName, Type::solvedFields()
+        );
     }
 };
 

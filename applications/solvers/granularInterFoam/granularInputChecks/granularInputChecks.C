@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "granularInputChecks.H"
+#include "granularRheology.H"
 #include "viscosityModel.H"
 #include "granularControls.H"
 #include "granularInput.H"
@@ -779,16 +780,13 @@ Foam::wordList Foam::granularInputChecks::rheologyFields
     const wordList phases(transportProperties.get<wordList>("phases"));
     const dictionary& coeffs =
         transportProperties.subDict(phases[0]).optionalSubDict("muICoeffs");
-    word rheology;
-    if
+    const word rheology
     (
-        coeffs.readIfPresent("rheology", rheology)
-     && rheology == "nonlocalFluidity"
-    )
-    {
-        return wordList({"fluidity", "fluidityFinal"});
-    }
-    return wordList();
+        coeffs.getOrDefault<word>("rheology", granularRheology::defaultRheology)
+    );
+    // An unknown rheology is the library's to refuse, naming the valid ones
+    const HashTable<wordList>& table = granularRheology::solvedFieldsTable();
+    return table.found(rheology) ? table[rheology] : wordList();
 }
 
 

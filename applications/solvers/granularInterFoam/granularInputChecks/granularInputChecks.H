@@ -261,8 +261,9 @@ public:
         );
 
         //- The fields whose matrices the granular phase's rheology solves
-        //  (fluidity and fluidityFinal for nonlocalFluidity), from
-        //  transportProperties as checkTransportProperties accepted it
+        //  (granularRheology::solvedFieldsTable(): fluidity and
+        //  fluidityFinal for nonlocalFluidity), from transportProperties as
+        //  checkTransportProperties accepted it
         static wordList rheologyFields(const dictionary& transportProperties);
 
         //- transportProperties: the phases' densities and Newtonian

@@ -23,7 +23,7 @@ namespace granularRheologies
     static const granularInput::addCoefficients<granularRheology, localMuI>
         addLocalMuICoefficients;
 
-    static const addRheologyOptions<localMuI> addLocalMuIOptions;
+    static const addRheologyDeclarations<localMuI> addLocalMuIDeclarations;
 }
 }
 
@@ -40,10 +40,8 @@ void Foam::granularRheologies::localMuI::evaluate
     scalarField& yielded
 ) const
 {
-    scalarField gammaDotR(gammaDot.size());
-    regularisedStrainRate(gammaDot, gammaDotR);
-
-    inertialNumber(gammaDotR, pGrain, I);
+    scalarField gammaDotR;
+    rateAndInertialNumber(gammaDot, pGrain, gammaDotR, I);
     frictionLaw_->mu(I, mu);
 
     const scalar mus = frictionLaw_->staticFriction();

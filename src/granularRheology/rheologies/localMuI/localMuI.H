@@ -120,6 +120,12 @@ public:
             return wordList();
         }
 
+        //- No matrix of its own
+        static wordList solvedFields()
+        {
+            return wordList();
+        }
+
         virtual tmp<surfaceScalarField> etaFace() const override;
 };
 

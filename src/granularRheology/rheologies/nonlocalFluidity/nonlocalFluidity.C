@@ -19,6 +19,14 @@ License
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
+// Before the registration below, which reads it (one translation unit:
+// static objects are constructed in the order of their definitions)
+const Foam::word Foam::granularRheologies::nonlocalFluidity::fieldName
+(
+    "fluidity"
+);
+
+
 namespace Foam
 {
 namespace granularRheologies
@@ -31,8 +39,8 @@ namespace granularRheologies
         granularRheology, nonlocalFluidity
     > addNonlocalFluidityCoefficients;
 
-    static const addRheologyOptions<nonlocalFluidity>
-        addNonlocalFluidityOptions;
+    static const addRheologyDeclarations<nonlocalFluidity>
+        addNonlocalFluidityDeclarations;
 }
 }
 
@@ -57,7 +65,7 @@ Foam::IOobject Foam::granularRheologies::nonlocalFluidity::fluidityIO
 {
     IOobject io
     (
-        "fluidity",
+        fieldName,
         mesh.time().timeName(),
         mesh,
         IOobject::MUST_READ,
@@ -173,15 +181,7 @@ Foam::granularRheologies::nonlocalFluidity::diffusivity() const
 
     auto tD = tmp<surfaceScalarField>::New
     (
-        IOobject
-        (
-            "fluidityDiffusivity",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
+        scratchIO("fluidityDiffusivity", mesh),
         mesh,
         dimensionedScalar("D", dimArea, sqr(A_*d_))
     );
@@ -243,29 +243,13 @@ void Foam::granularRheologies::nonlocalFluidity::solveFluidity
 
     volScalarField::Internal source
     (
-        IOobject
-        (
-            "fluiditySource",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
+        scratchIO("fluiditySource", mesh),
         mesh,
         dimensionedScalar("source", dimless/dimTime, 0)
     );
     volScalarField::Internal rate
     (
-        IOobject
-        (
-            "fluidityRate",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
+        scratchIO("fluidityRate", mesh),
         mesh,
         dimensionedScalar("rate", dimless, 0)
     );
@@ -326,11 +310,7 @@ void Foam::granularRheologies::nonlocalFluidity::evaluate
 {
     forAll(eta, i)
     {
-        // The floor of the cap, also where a boundary value is below it (g
-        // = 0 on a wall); kept away from zero where the pressure is
-        const scalar floor = max(pGrain[i]/etaMax_, ROOTVSMALL);
-        const scalar gEff = (std::isnan(g[i]) || g[i] > floor) ? g[i] : floor;
-        const scalar e = pGrain[i]/gEff;
+        const scalar e = pGrain[i]/cappedFluidity(g[i], pGrain[i]);
         eta[i] = (std::isnan(e) || e < etaMax_) ? e : etaMax_;
         const scalar tau = eta[i]*gammaDot[i];
         mu[i] =
@@ -344,17 +324,30 @@ void Foam::granularRheologies::nonlocalFluidity::evaluate
 
 void Foam::granularRheologies::nonlocalFluidity::correctViscosity()
 {
+    const fvMesh& mesh = U_.mesh();
     {
-        const scalarField& gammaDot = gammaDot_.primitiveField();
-        scalarField gammaDotR(gammaDot.size());
-        regularisedStrainRate(gammaDot, gammaDotR);
-        inertialNumber(gammaDotR, pGrain_.primitiveField(), I_.primitiveFieldRef());
+        scalarField gammaDotR;
+        rateAndInertialNumber
+        (
+            gammaDot_.primitiveField(), pGrain_.primitiveField(), gammaDotR,
+            I_.primitiveFieldRef()
+        );
 
         // From the first time step on (not on construction, which sees the
         // fluidity read), once per call: each outer corrector
-        if (U_.mesh().time().timeIndex() != constructionTimeIndex_)
+        if (mesh.time().timeIndex() != constructionTimeIndex_)
         {
             solveFluidity(gammaDotR, I_.primitiveField());
+        }
+
+        // The nonlocal factor g_loc/g of the cells, for etaFace()
+        const scalarField gLoc(localFluidity(gammaDotR, I_.primitiveField()));
+        const scalarField& g = g_.primitiveField();
+        const scalarField& p = pGrain_.primitiveField();
+        scalarField& r = ratio_.primitiveFieldRef();
+        forAll(r, i)
+        {
+            r[i] = gLoc[i]/cappedFluidity(g[i], p[i]);
         }
     }
 
@@ -370,30 +363,37 @@ void Foam::granularRheologies::nonlocalFluidity::correctViscosity()
 
     forAll(eta_.boundaryField(), patchi)
     {
-        const scalarField& gammaDot = gammaDot_.boundaryField()[patchi];
-        scalarField gammaDotR(gammaDot.size());
-        regularisedStrainRate(gammaDot, gammaDotR);
-        inertialNumber
+        scalarField gammaDotR;
+        rateAndInertialNumber
         (
-            gammaDotR, pGrain_.boundaryField()[patchi],
-            I_.boundaryFieldRef()[patchi]
+            gammaDot_.boundaryField()[patchi], pGrain_.boundaryField()[patchi],
+            gammaDotR, I_.boundaryFieldRef()[patchi]
         );
-        // On a wall the wall cell's fluidity, as etaFace() takes its
-        // factor: the boundary value is the condition the diffusion sees
-        // (g = 0 on walls), whose viscosity etaMax would pin the wall cell
-        // where the patch viscosity enters the stress (interpolated cell
-        // viscosities, stock interFoam)
+
+        // On a wall the wall cell's fluidity and factor: the boundary value
+        // of g is the condition the diffusion sees (g = 0 on walls), whose
+        // viscosity etaMax would pin the wall cell where the patch viscosity
+        // enters the stress (interpolated cell viscosities, stock
+        // interFoam), and cap every wall face whatever A (with A = 0 the
+        // condition has no effect)
         const fvPatchScalarField& gp = g_.boundaryField()[patchi];
+        const bool coupled = gp.coupled();
         evaluate
         (
-            gammaDot,
+            gammaDot_.boundaryField()[patchi],
             pGrain_.boundaryField()[patchi],
-            gp.coupled() ? scalarField(gp) : gp.patchInternalField()(),
+            coupled ? scalarField(gp) : gp.patchInternalField()(),
             muI_.boundaryFieldRef()[patchi],
             eta_.boundaryFieldRef()[patchi],
             yielded_.boundaryFieldRef()[patchi]
         );
+        if (!coupled)
+        {
+            ratio_.boundaryFieldRef()[patchi] =
+                ratio_.boundaryField()[patchi].patchInternalField();
+        }
     }
+    ratio_.correctBoundaryConditions();
 }
 
 
@@ -496,6 +496,13 @@ Foam::granularRheologies::nonlocalFluidity::nonlocalFluidity
     I0_(0),
     b_(0),
     g_(fluidityIO(U.mesh()), U.mesh()),
+    ratio_
+    (
+        scratchIO("fluidityRatio", U.mesh()),
+        U.mesh(),
+        dimensionedScalar("ratio", dimless, 1),
+        calculatedFvPatchScalarField::typeName
+    ),
     constructionTimeIndex_(U.mesh().time().timeIndex()),
     nSolves_(0)
 {
@@ -531,63 +538,16 @@ Foam::wordList Foam::granularRheologies::nonlocalFluidity::options()
 }
 
 
+Foam::wordList Foam::granularRheologies::nonlocalFluidity::solvedFields()
+{
+    return wordList({fieldName, fieldName + "Final"});
+}
+
+
 Foam::tmp<Foam::surfaceScalarField>
 Foam::granularRheologies::nonlocalFluidity::etaFace() const
 {
-    const fvMesh& mesh = U_.mesh();
-
-    // The nonlocal factor g_loc/g of the cells
-    volScalarField ratio
-    (
-        IOobject
-        (
-            "fluidityRatio",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh,
-        dimensionedScalar("ratio", dimless, 1),
-        calculatedFvPatchScalarField::typeName
-    );
-    const auto setRatio = [this]
-    (
-        const scalarField& gammaDot,
-        const scalarField& pGrain,
-        const scalarField& g,
-        scalarField& r
-    )
-    {
-        scalarField gammaDotR(gammaDot.size()), I(gammaDot.size());
-        regularisedStrainRate(gammaDot, gammaDotR);
-        inertialNumber(gammaDotR, pGrain, I);
-        const scalarField gLoc(localFluidity(gammaDotR, I));
-        forAll(r, i)
-        {
-            const scalar floor = max(pGrain[i]/etaMax_, ROOTVSMALL);
-            r[i] = gLoc[i]/((std::isnan(g[i]) || g[i] > floor) ? g[i] : floor);
-        }
-    };
-    setRatio
-    (
-        gammaDot_.primitiveField(), pGrain_.primitiveField(),
-        g_.primitiveField(), ratio.primitiveFieldRef()
-    );
-    // On a wall the wall cell's factor: the boundary value of g is the
-    // condition the diffusion sees (g = 0 on walls), which would cap every
-    // wall face whatever A, and with A = 0 the condition has no effect
-    forAll(ratio.boundaryField(), patchi)
-    {
-        if (!mesh.boundary()[patchi].coupled())
-        {
-            ratio.boundaryFieldRef()[patchi] =
-                ratio.boundaryField()[patchi].patchInternalField();
-        }
-    }
-    ratio.correctBoundaryConditions();
-    const surfaceScalarField ratiof(linearInterpolate(ratio));
+    const surfaceScalarField ratiof(linearInterpolate(ratio_));
 
     scalarField gammaDotf, pGrainf;
     List<scalarField> gammaDotPatch, pGrainPatch;
@@ -605,9 +565,8 @@ Foam::granularRheologies::nonlocalFluidity::etaFace() const
         scalarField& eta
     )
     {
-        scalarField gammaDotR(gammaDot.size()), I(gammaDot.size());
-        regularisedStrainRate(gammaDot, gammaDotR);
-        inertialNumber(gammaDotR, pGrain, I);
+        scalarField gammaDotR, I;
+        rateAndInertialNumber(gammaDot, pGrain, gammaDotR, I);
         forAll(eta, i)
         {
             scalar P, Q;

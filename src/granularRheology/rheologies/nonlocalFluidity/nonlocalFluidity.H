@@ -161,6 +161,9 @@ public:
 
     static const Enum<localFluidityType> localFluidityTypeNames;
 
+    //- The name of the fluidity field (0/fluidity: 'g' is gravity)
+    static const word fieldName;
+
 
 private:
 
@@ -184,6 +187,10 @@ private:
 
         //- The granular fluidity [1/s]
         volScalarField g_;
+
+        //- The nonlocal factor g_loc/g of the last update (cells; on walls
+        //  the wall cells'), which etaFace() interpolates
+        volScalarField ratio_;
 
         //- Time index of the construction: g is solved in every correct()
         //  of a later time index (each outer corrector), not on
@@ -209,6 +216,15 @@ private:
             scalar& P,
             scalar& Q
         ) const;
+
+        //- g, or the cap's floor pGrain/etaMax where g is below it (also a
+        //  boundary value: g = 0 on a wall), kept away from zero where the
+        //  pressure is; a NaN g is kept NaN
+        scalar cappedFluidity(const scalar g, const scalar pGrain) const
+        {
+            const scalar floor = max(pGrain/etaMax_, ROOTVSMALL);
+            return (std::isnan(g) || g > floor) ? g : floor;
+        }
 
         //- The local fluidity gammaDotR P/Q
         scalarField localFluidity
@@ -279,6 +295,9 @@ public:
 
         //- The word keywords: localFluidity
         static wordList options();
+
+        //- The fluidity's solver entries: fluidity and fluidityFinal
+        static wordList solvedFields();
 
         const volScalarField& fluidity() const
         {
