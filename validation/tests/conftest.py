@@ -67,6 +67,16 @@ def foam_environment(request: pytest.FixtureRequest) -> None:
 SUITE_SETTINGS: dict[str, dict[str, str]] = {"columnCollapse": collapse.SMALL_SETTINGS}
 
 
+def run_test_application(case: Path, *options: str) -> list[str]:
+    """Run Test-granularRheology with options in case; assert it exited 0 and printed no
+    FAIL line; return its PASS lines (one a closed-form check)."""
+    proc = run(["Test-granularRheology", *options], cwd=case, check=False)
+    lines = proc.stdout.splitlines()
+    failed = [line for line in lines if line.startswith("FAIL")]
+    assert proc.returncode == 0 and not failed, "\n".join(failed) or proc.stdout[-2000:]
+    return [line for line in lines if line.startswith("PASS")]
+
+
 def copy_case(source: Path, destination: Path) -> Path:
     """Copy a case without its run outputs (in its suite variant); restore 0.orig as 0."""
     shutil.copytree(source, destination, ignore=study.RUN_OUTPUTS)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import TEST_CASES, copy_case, run, set_entry
+from conftest import TEST_CASES, copy_case, run, set_entry, run_test_application
 
 pytestmark = pytest.mark.needs_build
 
@@ -406,15 +406,11 @@ def test_nan_flow_is_not_bounded_away(tmp_path: Path) -> None:
     """
     case = copy_case(TEST_CASES / "rheologyTest", tmp_path / "rheologyTest")
     run(["blockMesh"], cwd=case)
-    proc = run(["Test-granularRheology", "-nanInput"], cwd=case, check=False)
-    lines = proc.stdout.splitlines()
-    failed = [line for line in lines if line.startswith("FAIL")]
-    passed = [line for line in lines if line.startswith("PASS")]
-    assert proc.returncode == 0 and not failed, "\n".join(failed) or proc.stdout[-2000:]
+    passed = run_test_application(case, "-nanInput")
     assert len(passed) == 18, "\n".join(passed)
     for law in ("JopPouliquen", "BarkerGray"):
         for what in ("I", "mu", "eta", "statistics"):
-            assert f"PASS {law} NaN U {what}" in lines and f"PASS {law} NaN p {what}" in lines
+            assert f"PASS {law} NaN U {what}" in passed and f"PASS {law} NaN p {what}" in passed
 
 
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf)", re.IGNORECASE)

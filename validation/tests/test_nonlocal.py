@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import TEST_CASES, TUTORIALS, copy_case, run, set_entry
+from conftest import TEST_CASES, TUTORIALS, copy_case, run, set_entry, run_test_application
 from granular_validation import foamio, study
 
 pytestmark = pytest.mark.needs_build
@@ -31,11 +31,7 @@ def test_homogeneous_shear_recovers_the_local_law(tmp_path: Path) -> None:
     mu_loc(I) (linear mus + b I, and Jop-Pouliquen), at I = 0.01, 0.1, 0.5, to 1e-6."""
     case = copy_case(TEST_CASES / "rheologyTest", tmp_path / "rheologyTest")
     run(["blockMesh"], cwd=case)
-    proc = run(["Test-granularRheology", "-nonlocal"], cwd=case, check=False)
-    lines = proc.stdout.splitlines()
-    failed = [line for line in lines if line.startswith("FAIL")]
-    passed = [line for line in lines if line.startswith("PASS")]
-    assert proc.returncode == 0 and not failed, "\n".join(failed) or proc.stdout[-2000:]
+    passed = run_test_application(case, "-nonlocal")
     assert len(passed) == N_NONLOCAL_CHECKS
 
 

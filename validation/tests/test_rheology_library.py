@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import TEST_CASES, copy_case, run, set_entry
+from conftest import TEST_CASES, copy_case, run, set_entry, run_test_application
 
 pytestmark = pytest.mark.needs_build
 
@@ -22,9 +22,5 @@ def test_closed_forms(tmp_path: Path, regularisation: str) -> None:
     case = copy_case(TEST_CASES / "rheologyTest", tmp_path / "rheologyTest")
     run(["blockMesh"], cwd=case)
     set_entry(case, "constant/rheologyTest", "rheology.regularisation", regularisation)
-    proc = run(["Test-granularRheology"], cwd=case, check=False)
-    lines = proc.stdout.splitlines()
-    failed = [line for line in lines if line.startswith("FAIL")]
-    passed = [line for line in lines if line.startswith("PASS")]
-    assert proc.returncode == 0 and not failed, "\n".join(failed) or proc.stdout[-2000:]
+    passed = run_test_application(case)
     assert len(passed) == N_CHECKS
