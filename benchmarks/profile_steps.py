@@ -2,8 +2,9 @@
 
 Usage: ``benchmarks/profile [--cells NX NZ] [--steps N1 N2]`` (valgrind's callgrind).
 Writes ``benchmarks/results/profile.md`` and ``benchmarks/results/profile_per_step.csv``.
-Where ``benchmarks/results/profile_baseline.csv`` exists (a ``profile_per_step.csv`` of an
-earlier commit, named in BASELINE_COMMIT) granularInterFoam's counts then are shown too.
+Where ``benchmarks/results/profile_baseline.csv`` (``profile_baseline_chute.csv`` for the
+chute) exists, a ``profile_per_step.csv`` of an earlier commit (BASELINE_COMMIT, made with
+that commit's ``benchmarks/profile``), granularInterFoam's counts then are shown too.
 
 Method: each solver runs the column collapse (the benchmark's case and variants) twice
 under callgrind, N1 and N2 fixed steps of 1e-4 s. The difference of the two runs'
@@ -30,10 +31,12 @@ import run_benchmarks as rb  # noqa: E402
 from granular_validation import report  # noqa: E402
 from granular_validation.caseinfo import set_entry  # noqa: E402
 
-#: The commit that profile_baseline.csv was measured on: before the hot-path changes
-#: (the zero explicit Laplacian skipped, the reconstruction's mesh part kept)
-BASELINE_COMMIT = "fdd4741"
-BASELINE = rb.RESULTS / "profile_baseline.csv"
+#: The commit that profile_baseline.csv (the collapse) and profile_baseline_chute.csv
+#: were measured on, with that commit's benchmarks/profile: before the speed work of the
+#: momentum solve, the pressure solver and the time step (issue 16)
+BASELINE_COMMIT = "5b08afe"
+BASELINE = {"collapse": rb.RESULTS / "profile_baseline.csv",
+            "chute": rb.RESULTS / "profile_baseline_chute.csv"}
 
 #: The solvers compared, by benchmark variant name
 SOLVERS = ("granularInterFoam-Jop-cap", "interFoam-Newtonian")
@@ -42,6 +45,7 @@ SOLVERS = ("granularInterFoam-Jop-cap", "interFoam-Newtonian")
 #: rheology's own work
 REPORTED = (
     r"^Foam::PCG::scalarSolve",
+    r"^Foam::GAMGSolver::solve\(",
     r"^Foam::PBiCGStab::scalarSolve",
     r"^Foam::fvMatrix<double>::solveSegregated\(",
     r"^Foam::fvMatrix<Foam::Vector<double> >::solveSegregated\(",
@@ -162,12 +166,18 @@ def main(argv: list[str]) -> int:
     table = table[shown]
     table.sort_values(granular, ascending=False).to_csv(rb.RESULTS / f"profile_per_step{suffix}.csv")
 
-    if BASELINE.exists() and args.case == "collapse":
-        before = pd.read_csv(BASELINE, index_col=0)[granular]
+    # The baseline was measured at the default mesh and steps only
+    baseline = BASELINE[args.case].exists() and not args.cells and tuple(args.steps) == (
+        (5, 15) if args.case == "collapse" else (3, 8))
+    if baseline:
+        before = pd.read_csv(BASELINE[args.case], index_col=0)
         # The union: functions no longer called show 0 now, new ones 0 before
         table = table.reindex(table.index.union(before.index)).fillna(0.0)
-        table.insert(1, f"{granular} at {BASELINE_COMMIT}", before.reindex(table.index).fillna(0.0))
+        for position, name in ((1, granular), (3, stock)):
+            table.insert(position, f"{name} at {BASELINE_COMMIT}",
+                         before[name].reindex(table.index).fillna(0.0))
     total = table.loc["PROGRAM TOTALS"]
+    iterations = table.loc["U iterations"]
     rows = []
     for pattern in ("^PROGRAM TOTALS$",) + REPORTED:
         for name in table.index[table.index.str.contains(pattern, regex=True)]:
@@ -186,17 +196,24 @@ def main(argv: list[str]) -> int:
         "`benchmarks/profile`. Inclusive counts: a function includes what it calls. "
         "granularInterFoam's grains follow mu(I) (the tutorial's law); stock interFoam's are "
         "Newtonian (nu 1e-4 m2/s). Stock interFoam's binary has no symbols: the templates compiled into "
-        "it (fvMatrix::H, fvc::reconstruct, MULES) count in its total only, shown here as 0.",
+        "it (fvMatrix::H, fvc::reconstruct, MULES) count in its total only, shown here as 0."
+        + (f" The columns 'at {BASELINE_COMMIT}' are that commit's own benchmarks/profile of "
+           "the same case, with that commit's tutorial settings (p_rgh by PCG, U to an "
+           "absolute 1e-12): the reference of the speed work; the commits since also "
+           "brought the rheology family and the processor-patch viscosity."
+           if baseline else ""),
         "",
         report.markdown_table(pd.DataFrame(rows), "{:.2f}"),
         "",
-        "Ratio of the totals per step, granularInterFoam to stock interFoam: "
+        "Ratio of the totals per step, granularInterFoam to stock interFoam (both with the "
+        "tutorial's linear solvers of the commit): "
         f"{total[granular] / total[stock]:.3f}"
-        + (f" ({total.iloc[1] / total[stock]:.3f} at {BASELINE_COMMIT})."
-           if len(table.columns) > 2 else "."),
+        + (f" ({total.iloc[1] / total.iloc[3]:.3f} at {BASELINE_COMMIT}); granularInterFoam "
+           f"now against itself at {BASELINE_COMMIT}: {total[granular] / total.iloc[1]:.3f}."
+           if baseline else "."),
         "",
         "U iterations per step (all components, same fvSolution): "
-        + ", ".join(f"{table.loc['U iterations', c]:g} {c}" for c in (granular, stock)) + ".",
+        + ", ".join(f"{iterations[c]:g} {c}" for c in table.columns) + ".",
         "",
     ]
     (rb.RESULTS / f"profile{suffix}.md").write_text("\n".join(lines))

@@ -84,6 +84,34 @@ def _prepare(v: Variant, steps: int, dt: float, tag: str) -> Path:
 #: ESI OpenFOAM's own profiling: the time of the time loop and of every linear solve in it
 PROFILING = "{ active true; cpuInfo false; memInfo false; sysInfo false; }"
 
+#: The tutorials' linear solvers and Courant limit before the speed work (issue 16, from
+#: commit 5b08afe): "-before" variants put them back, so that each table shows the change
+#: side by side. U to an absolute 1e-12 of the momentum residual, p_rgh by conjugate
+#: gradients, every cell held to maxCo. The exact keywords UFinal and p_rghFinal take precedence over the tutorials'
+#: "U.*" and $p_rgh.
+BEFORE: tuple[tuple[str, str, str], ...] = (
+    ("system/fvSolution", "solvers.U",
+     "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }"),
+    ("system/fvSolution", "solvers.UFinal",
+     "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }"),
+    ("system/fvSolution", "solvers.p_rgh",
+     "{ solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0.01; }"),
+    ("system/fvSolution", "solvers.p_rghFinal",
+     "{ solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }"),
+    ("constant/granularProperties", "courantCells", "all"),
+    ("constant/granularProperties", "momentumResidual", "equation"),
+)
+
+
+def before(v: Variant) -> Variant:
+    """The variant with the settings before the speed work."""
+    return dataclasses.replace(v, name=f"{v.name}-before", edits=v.edits + BEFORE)
+
+
+def reference_of(name: str, stock: str) -> str:
+    """The stock interFoam run a variant is compared with: the one of the same settings."""
+    return f"{stock}-before" if name.endswith("-before") else stock
+
 
 @dataclass
 class Run:
@@ -219,10 +247,14 @@ def variants(collapse_cells: tuple[int, int]) -> list[Variant]:
     bg = {"grains.muICoeffs.frictionLaw": "BarkerGray", "grains.muICoeffs.muInf": "0.05",
           "grains.muICoeffs.alpha": "1.9"}
     cm = {"grains.muICoeffs.regularisation": "ChauchatMedale", "grains.muICoeffs.lambda": "1e-3"}
+    stock = Variant("interFoam-Newtonian", "columnCollapse", "interFoam", collapse, newtonian)
+    granular = Variant("granularInterFoam-Jop-cap", "columnCollapse", "granularInterFoam", collapse)
     return [
-        Variant("interFoam-Newtonian", "columnCollapse", "interFoam", collapse, newtonian),
+        stock,
+        before(stock),
         Variant("interFoam-muI", "columnCollapse", "interFoam", collapse),
-        Variant("granularInterFoam-Jop-cap", "columnCollapse", "granularInterFoam", collapse),
+        granular,
+        before(granular),
         Variant("granularInterFoam-Jop-ChauchatMedale", "columnCollapse", "granularInterFoam",
                 collapse, cm),
         Variant("granularInterFoam-BarkerGray-cap", "columnCollapse", "granularInterFoam",
@@ -253,12 +285,11 @@ def chute_variants() -> list[Variant]:
                                "holyoakeChute38", "granularInterFoam", settings, ranks=ranks))
     fine = dict(zip(("nx", "ny", "nzIn", "nzAir"), map(str, CHUTE_MESHES["fine"])))
     newtonian = {"grains.transportModel": "Newtonian", "grains.nu": "1e-4"}
-    out += [
-        Variant("chute-fine-noSlipWalls-interFoam-Newtonian", "holyoakeChute38", "interFoam",
-                fine, newtonian, edits=NO_SLIP_WALLS),
-        Variant("chute-fine-noSlipWalls-granularInterFoam", "holyoakeChute38",
-                "granularInterFoam", fine, edits=NO_SLIP_WALLS),
-    ]
+    stock = Variant("chute-fine-noSlipWalls-interFoam-Newtonian", "holyoakeChute38",
+                    "interFoam", fine, newtonian, edits=NO_SLIP_WALLS)
+    granular = Variant("chute-fine-noSlipWalls-granularInterFoam", "holyoakeChute38",
+                       "granularInterFoam", fine, edits=NO_SLIP_WALLS)
+    out += [stock, before(stock), granular, before(granular)]
     return out
 
 
@@ -274,6 +305,145 @@ def _chute_dt(v: Variant) -> float:
     return {"default": 2.5e-4, "fine": 1.25e-4}[v.name.split("-")[1]]
 
 
+def _limiting_cells(case: Path) -> dict[str, object]:
+    """Which kind of cell set the time step (granularCourant's courant.dat): the share of
+    the steps set by each, and the median position of the cell with the largest Courant
+    number of the kind that set most steps."""
+    path = next((case / "postProcessing" / "granularDiagnostics").glob("*/courant.dat"), None)
+    if path is None:
+        return {}
+    header = next(line for line in path.read_text().splitlines() if line.startswith("# Time"))
+    table = pd.read_csv(path, sep="\t", comment="#", header=None, names=header[1:].split())
+    shares = table["limitedBy"].value_counts(normalize=True)
+    row: dict[str, object] = {f"set by {kind} [%]": 100 * shares.get(kind, 0.0)
+                              for kind in ("grains", "interface", "ambient", "maxDeltaT")}
+    cells = [k for k in ("grains", "interface", "ambient") if k in shares.index]
+    if cells:
+        kind = max(cells, key=lambda k: shares[k])
+        chosen = table[table["limitedBy"] == kind]
+        row["where (median, of the most limiting kind)"] = (
+            f"{kind} at ({chosen[f'{kind}X'].median():.3g}, {chosen[f'{kind}Y'].median():.3g}, "
+            f"{chosen[f'{kind}Z'].median():.3g}) m")
+    return row
+
+
+def adaptive_run(v: Variant, end_time: float, simulated: float,
+                 evaluate: Callable[[Path], dict[str, object]] | None = None) -> dict[str, object]:
+    """One adaptive-step run of a tutorial from its start (its own Courant limits, fields
+    written at the end only): wall time, steps, iterations and which cells set the step.
+    end_time in the tutorial's units of endTime, simulated in seconds. Without evaluate
+    the function objects are off; with it they run, the fields are reconstructed and
+    evaluate(case) adds its columns (the answers of the run)."""
+    case = WORK / f"{v.name}-adaptive"
+    if case.exists():
+        shutil.rmtree(case)
+    prepare(TUTORIALS / v.tutorial, case, {**v.settings, "endTime": f"{end_time:g}",
+                                           "writeInterval": f"{end_time:g}"})
+    if evaluate is None:
+        set_entry(case, "system/controlDict", "functions", "{}")
+    for file, entry, value in v.edits:
+        set_entry(case, file, entry, value)
+    cmd = [v.solver]
+    if v.ranks > 1:
+        subprocess.run(["decomposePar", "-force"], cwd=case, check=True, capture_output=True)
+        cmd = ["mpirun", "-np", str(v.ranks), v.solver, "-parallel"]
+    proc = subprocess.run(cmd, cwd=case, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{v.name} failed in {case}:\n{proc.stdout[-1500:]}")
+    clocks = re.findall(r"ExecutionTime = ([\d.e+-]+) s", proc.stdout)
+    n_steps = len(re.findall(r"^Time = ", proc.stdout, re.MULTILINE))
+    # From the end of the first step, as the fixed-step runs (the first step carries
+    # one-off work)
+    wall = float(clocks[-1]) - float(clocks[0])
+    cells = int(re.search(r"nCells:\s*(\d+)",
+                          (case / "constant" / "polyMesh" / "owner").read_text(errors="replace")[:2000])[1])
+    row = {"settings": "before" if v.name.endswith("-before") else "now",
+           "cells": cells, "ranks": v.ranks, "simulated [s]": simulated, "steps": n_steps,
+           "mean dt [s]": simulated / n_steps, "wall [s]": wall,
+           "wall per simulated second [s]": wall / simulated,
+           "U iterations/step": _iterations(proc.stdout, "U[xyz]") / n_steps,
+           "p_rgh iterations/step": _iterations(proc.stdout, "p_rgh") / n_steps,
+           **_limiting_cells(case)}
+    if evaluate is not None:
+        if v.ranks > 1:
+            subprocess.run(["reconstructPar", "-latestTime"], cwd=case, check=True,
+                           capture_output=True)
+        row.update(evaluate(case))
+    shutil.rmtree(case)
+    return row
+
+
+#: The column collapse tutorial (a = 6.26, cells of 0.7 d) on 2 ranks from its start to
+#: t* = COLLAPSE_END (the fall and the spreading; --collapse-end 6 for the whole run), now
+#: and with the settings before: its own section of RESULTS.md, which the other
+#: benchmarks keep (benchmarks/run --collapse-only rewrites it alone)
+COLLAPSE_END = 2.0
+COLLAPSE_SECTION = ("<!-- collapse tutorial: benchmarks/run --collapse-only rewrites this "
+                    "section -->", "<!-- end of collapse tutorial -->")
+
+
+def _collapse_answers(case: Path) -> dict[str, object]:
+    """The front and the height at the axis at the end of a collapse run (the run-out and
+    the final height when it ran to t* = 6)."""
+    from granular_validation import collapse
+
+    result = collapse.evaluate(collapse.read_run(case))
+    return {"front/L0": result.runout, "height at the axis/L0": result.height,
+            "granular volume change": result.volume_change}
+
+
+def collapse_tutorial(end: float) -> pd.DataFrame:
+    """The tutorial collapse from its start to t* = end on 2 ranks, now and before; its
+    front ('L_inf/L0' at the end: the run-out at t* = 6) and height at the axis."""
+    import math
+    from granular_validation.caseinfo import read_case_settings
+
+    settings = read_case_settings(TUTORIALS / "columnCollapse")
+    time_scale = math.sqrt(float(settings["a"]) * float(settings["L0"]) / float(settings["g0"]))
+    v = Variant("collapse-tutorial-2ranks", "columnCollapse", "granularInterFoam", {}, ranks=2)
+    rows = [{"t* end": end, **adaptive_run(w, end, end * time_scale, _collapse_answers)}
+            for w in (v, before(v))]
+    table = pd.DataFrame(rows)
+    table["speed-up"] = table["wall [s]"].iloc[1] / table["wall [s]"]
+    return table
+
+
+def write_section(markers: tuple[str, str], text: str) -> None:
+    """Put a section into RESULTS.md between its markers, replacing its previous version
+    (or appending it)."""
+    path = PROJECT / "benchmarks" / "RESULTS.md"
+    old = path.read_text() if path.exists() else ""
+    start, end = markers
+    if start in old and end in old:
+        head, rest = old.split(start, 1)
+        new = head + text + rest.split(end, 1)[1]
+    else:
+        new = old.rstrip("\n") + "\n\n" + text + "\n"
+    path.write_text(new)
+
+
+def kept_section(markers: tuple[str, str]) -> str | None:
+    """A section of RESULTS.md as it is, markers included (None if absent)."""
+    path = PROJECT / "benchmarks" / "RESULTS.md"
+    old = path.read_text() if path.exists() else ""
+    start, end = markers
+    if start not in old or end not in old:
+        return None
+    return start + old.split(start, 1)[1].split(end, 1)[0] + end
+
+
+def collapse_section(table: pd.DataFrame) -> str:
+    return "\n".join([
+        COLLAPSE_SECTION[0], "",
+        "**Column collapse tutorial (a = 6.26, "
+        f"{table['cells'].iloc[0]} cells), adaptive step, from its start to t* = "
+        f"{table['t* end'].iloc[0]:g} on 2 ranks: now and with the settings before "
+        "(U to 1e-12, p_rgh by PCG, every cell held to maxCo); 'speed-up' against "
+        "before**", "",
+        report.markdown_table(table, "{:.4g}"), "",
+        COLLAPSE_SECTION[1]])
+
+
 def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Cost per step at a fixed step (1 and 2 ranks, both meshes), and the wall time per
     simulated second of adaptive 2-rank runs."""
@@ -281,7 +451,8 @@ def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFra
     runs = _interleaved(vs, repeats, steps, _chute_dt)
     rows = []
     for v in vs:
-        stock = runs["chute-fine-noSlipWalls-interFoam-Newtonian"] if "noSlipWalls" in v.name else None
+        stock = runs[reference_of(v.name, "chute-fine-noSlipWalls-interFoam-Newtonian")] \
+            if "noSlipWalls" in v.name else None
         serial = runs[v.name.replace("2ranks", "1rank")] if v.ranks > 1 else None
         row = _cost_row(v, runs[v.name], stock, serial)
         cells = _chute_cells(v)
@@ -295,25 +466,8 @@ def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFra
     for v in vs:
         if v.ranks != 2 or "noSlipWalls" in v.name:
             continue
-        case = WORK / f"{v.name}-adaptive"
-        if case.exists():
-            shutil.rmtree(case)
-        prepare(TUTORIALS / v.tutorial, case, {**v.settings, "endTime": f"{CHUTE_WINDOW:g}",
-                                               "writeInterval": f"{CHUTE_WINDOW:g}"})
-        set_entry(case, "system/controlDict", "functions", "{}")
-        subprocess.run(["decomposePar", "-force"], cwd=case, check=True, capture_output=True)
-        proc = subprocess.run(["mpirun", "-np", "2", v.solver, "-parallel"], cwd=case,
-                              capture_output=True, text=True)
-        if proc.returncode != 0:
-            raise RuntimeError(f"{v.name} failed in {case}:\n{proc.stdout[-1500:]}")
-        clocks = re.findall(r"ExecutionTime = ([\d.e+-]+) s", proc.stdout)
-        n_steps = len(re.findall(r"^Time = ", proc.stdout, re.MULTILINE))
-        wall = float(clocks[-1]) - float(clocks[0])
-        rows.append({"mesh": v.name.split("-")[1], "cells": _chute_cells(v), "ranks": 2,
-                     "simulated [s]": CHUTE_WINDOW, "steps": n_steps,
-                     "mean dt [s]": CHUTE_WINDOW / n_steps,
-                     "wall [s]": wall, "wall per simulated second [s]": wall / CHUTE_WINDOW})
-        shutil.rmtree(case)
+        for w in (v, before(v)):
+            rows.append({"mesh": v.name.split("-")[1], **adaptive_run(w, CHUTE_WINDOW, CHUTE_WINDOW)})
     return cost, pd.DataFrame(rows)
 
 
@@ -329,9 +483,11 @@ TTS_VARIANTS: list[tuple[str, dict[str, str], list[tuple[str, str, str]]]] = [
     ("maxCo 5", {"maxCo": "5"}, []),
     ("2 outer correctors", {}, [("system/fvSolution", "PIMPLE.nOuterCorrectors", "2")]),
     ("no momentum predictor", {}, [("system/fvSolution", "PIMPLE.momentumPredictor", "no")]),
-    ("GAMG pressure", {}, [("system/fvSolution", "solvers.p_rgh.solver", "GAMG"),
-                           ("system/fvSolution", "solvers.p_rgh.smoother", "DIC"),
-                           ("system/fvSolution", "solvers.p_rgh.preconditioner", "none")]),
+    # Both entries: foamDictionary expands p_rghFinal's $p_rgh when it reads the file
+    ("GAMG pressure", {}, [("system/fvSolution", "solvers.p_rgh",
+                            "{ solver GAMG; smoother DIC; tolerance 1e-10; relTol 0.01; }"),
+                           ("system/fvSolution", "solvers.p_rghFinal",
+                            "{ solver GAMG; smoother DIC; tolerance 1e-10; relTol 0; }")]),
 ]
 
 
@@ -397,7 +553,8 @@ def instruction_counts() -> pd.DataFrame:
     import profile_steps
 
     collapse = {v.name: v for v in variants((100, 50))}
-    names = ["interFoam-Newtonian", "interFoam-muI", "granularInterFoam-Jop-cap",
+    names = ["interFoam-Newtonian", "interFoam-Newtonian-before", "interFoam-muI",
+             "granularInterFoam-Jop-cap", "granularInterFoam-Jop-cap-before",
              "granularInterFoam-Jop-ChauchatMedale", "granularInterFoam-BarkerGray-cap"]
     # The momentum matrix's stiffness is set by the viscosity cap: the collapse's etaMax
     # (50 Pa s) a tenth and ten times
@@ -406,6 +563,7 @@ def instruction_counts() -> pd.DataFrame:
                                      settings={**jop.settings, "etaMax": eta_max})
                  for eta_max in ("5", "500")]
     chute, chute_dt = profile_steps._variants("chute", None)
+    chute = chute + [before(v) for v in chute]
     tables = [("column collapse 100 x 50", profile_steps.per_step(
                   [collapse[n] for n in names] + stiffness, 1e-4, (5, 15)),
                "interFoam-Newtonian"),
@@ -417,8 +575,8 @@ def instruction_counts() -> pd.DataFrame:
             total = table.loc["PROGRAM TOTALS", name]
             u = table.loc[U_SOLVE, name] if U_SOLVE in table.index else 0.0
             return total, u, total - u
-        ref_total, _, ref_rest = split(reference)
         for name in table.columns:
+            ref_total, _, ref_rest = split(reference_of(name, reference))
             total, u, rest = split(name)
             u_its = table.loc["U iterations", name] if "U iterations" in table.index else float("nan")
             rows.append({"case": case, "variant": name, "M instr/step": total / 1e6,
@@ -493,19 +651,6 @@ def nonlocal_section(table: pd.DataFrame, repeats: int, steps: int) -> str:
         NONLOCAL_SECTION[1]])
 
 
-def write_nonlocal_section(text: str) -> None:
-    """Put the section into RESULTS.md, replacing its previous version (or appending it)."""
-    path = PROJECT / "benchmarks" / "RESULTS.md"
-    old = path.read_text() if path.exists() else ""
-    start, end = NONLOCAL_SECTION
-    if start in old and end in old:
-        head, rest = old.split(start, 1)
-        new = head + text + rest.split(end, 1)[1]
-    else:
-        new = old.rstrip("\n") + "\n\n" + text + "\n"
-    path.write_text(new)
-
-
 def machine() -> str:
     cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
                 if line.startswith("model name")), platform.processor())
@@ -524,6 +669,13 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--dt", type=float, default=1e-4)
     parser.add_argument("--chute-steps", type=int, default=20)
     parser.add_argument("--no-chute", action="store_true", help="no 3D chute benchmark")
+    parser.add_argument("--collapse-end", type=float, default=COLLAPSE_END,
+                        help="t* at which the collapse tutorial's runs stop (6: the whole run)")
+    parser.add_argument("--no-collapse", action="store_true",
+                        help="keep RESULTS.md's section of the collapse tutorial's whole run")
+    parser.add_argument("--collapse-only", action="store_true",
+                        help="only the collapse tutorial's whole run, now and before (rewrites "
+                             "its section of RESULTS.md, keeps the rest)")
     parser.add_argument("--no-tts", action="store_true", help="no time-to-solution study")
     parser.add_argument("--no-instructions", action="store_true",
                         help="no callgrind instruction counts (needs valgrind)")
@@ -535,18 +687,27 @@ def main(argv: list[str]) -> int:
     WORK.mkdir(parents=True, exist_ok=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
     with_instructions = not args.no_instructions and shutil.which("valgrind") is not None
+    collapse_text = kept_section(COLLAPSE_SECTION)
+    if not (args.no_collapse or args.nonlocal_only):
+        collapse_table = collapse_tutorial(args.collapse_end)
+        collapse_table.to_csv(RESULTS / "collapse_tutorial.csv", index=False)
+        print(collapse_table.to_string(index=False))
+        collapse_text = collapse_section(collapse_table)
+        if args.collapse_only:
+            write_section(COLLAPSE_SECTION, collapse_text)
+            return 0
     nonlocal_table = nonlocal_cost(args.repeats, args.steps, with_instructions)
     nonlocal_table.to_csv(RESULTS / "nonlocal_cost.csv", index=False)
     print(nonlocal_table.to_string(index=False))
     if args.nonlocal_only:
-        write_nonlocal_section(nonlocal_section(nonlocal_table, args.repeats, args.steps))
+        write_section(NONLOCAL_SECTION, nonlocal_section(nonlocal_table, args.repeats, args.steps))
         return 0
     vs = variants(tuple(args.cells))
     runs = _interleaved(vs, args.repeats, args.steps, lambda v: args.dt)
     cells = args.cells[0] * args.cells[1]
     rows = []
     for v in vs:
-        row = _cost_row(v, runs[v.name], runs["interFoam-Newtonian"],
+        row = _cost_row(v, runs[v.name], runs[reference_of(v.name, "interFoam-Newtonian")],
                         runs["granularInterFoam-Jop-cap"] if v.ranks > 1 else None)
         rows.append({"variant": v.name, "cells": cells, **row})
     table = pd.DataFrame(rows)
@@ -605,12 +766,15 @@ def main(argv: list[str]) -> int:
                "share of OpenFOAM's profiling (controlDict profiling) spent inside "
                "fvMatrix::solve (U, p_rgh and the alpha predictor), 'other' the rest: "
                "assembly, the rheology, MULES, diagnostics. 'ratio' compares the whole step with the stock interFoam run of "
-               "the table, 'ratio of other' the part outside the linear solvers. Peak RSS "
-               "of serial runs (GNU time).",
-               "The linear solves differ in iterations, not in settings (the same "
-               "fvSolution for both solvers): the granular viscosity (up to etaMax) makes "
-               "the momentum matrix far stiffer than the Newtonian grains' nu 1e-4 m2/s, "
-               "so U takes several times the iterations.",
+               "the same settings ('-before' with '-before'), 'ratio of other' the part outside "
+               "the linear solvers. Peak RSS of serial runs (GNU time).",
+               "Settings: 'now' the tutorials' (p_rgh by GAMG, U by PBiCGStab to 1e-6 with "
+               "momentumResidual velocity: the residual a velocity correction); '-before' "
+               "rows those of commit 5b08afe (p_rgh by PCG, U to an absolute 1e-12 of the "
+               "momentum residual, courantCells all). Both solvers read the same fvSolution; "
+               "stock interFoam has no momentumResidual, so its U stops at 1e-6 of the "
+               "momentum residual. The granular viscosity (up to etaMax) makes the momentum "
+               "matrix far stiffer than the Newtonian grains' nu 1e-4 m2/s.",
                "Ceiling for 2 ranks: two copies of a serial run started together share the "
                "2 cores; 2 x (time alone)/(time together) bounds any 2-rank speed-up here.",
                "interFoam-Newtonian: stock interFoam with a Newtonian grain phase (nu 1e-4 m2/s: larger values blow up its PISO corrector at this dt); "
@@ -626,12 +790,20 @@ def main(argv: list[str]) -> int:
                "3D chute: hierarchical decomposition (2 1 1), cut across the chute's length; "
                "the wall time per simulated second of the whole tutorial run is in its README.",
                "Regenerate: benchmarks/run (options --repeats, --steps, --cells, --dt, "
-               "--chute-steps, --no-chute, --no-tts, --no-instructions, --nonlocal-only); the per-function "
+               "--chute-steps, --no-chute, --no-tts, --no-instructions, --nonlocal-only, "
+               "--collapse-only, --collapse-end, --no-collapse); the per-function "
                "instruction profile: benchmarks/profile (results/profile.md).",
                "Instructions per step: 'U solve' is fvMatrix<vector>::solveSegregated (the "
-               "momentum solve), 'other' everything else in the step; the same linear-solver "
-               "settings, so the U solve differs by its iterations only."] + ([memory_note] if memory_note else []))
-    write_nonlocal_section(nonlocal_section(nonlocal_table, args.repeats, args.steps))
+               "momentum solve), 'other' everything else in the step; with the same settings "
+               "the U solve differs by its iterations (and, now, granularInterFoam's row "
+               "scaling).",
+               "3D chute and collapse, adaptive step: 'set by' the share of the steps each "
+               "kind of cell set (granularCourant's courant.dat; 'growth' steps, whose rise "
+               "was damped, are in no column), 'where' the median position of the limiting "
+               "cell of the kind that set most."] + ([memory_note] if memory_note else []))
+    write_section(NONLOCAL_SECTION, nonlocal_section(nonlocal_table, args.repeats, args.steps))
+    if collapse_text:
+        write_section(COLLAPSE_SECTION, collapse_text)
     print(table.to_string(index=False))
     return 0
 

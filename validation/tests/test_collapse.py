@@ -125,11 +125,14 @@ def test_deposit_profile_refuses_bad_entries(tutorial, entry: str, value: str,
 
 def _run_small(root: Path, name: str, ranks: int = 1, converged: bool = False,
                **settings: str) -> Path:
-    """The suite's collapse; ``converged``: every pressure solve to its absolute tolerance
-    (relTol 0), so that the decomposition changes only round-off."""
+    """The suite's collapse; ``converged``: every pressure and momentum solve to an
+    absolute tolerance (relTol 0), so that the decomposition changes only round-off."""
     case = study.prepare(TUTORIALS / "columnCollapse", root / name, {**SMALL, **settings})
     if converged:
         set_entry(case, "system/fvSolution", "solvers.p_rgh.relTol", "0")
+        # UFinal (one outer corrector) takes precedence over the tutorial's "U.*"
+        set_entry(case, "system/fvSolution", "solvers.UFinal",
+                  "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }")
     if ranks == 1:
         run(["granularInterFoam"], cwd=case)
     else:

@@ -96,7 +96,7 @@ const surfaceScalarField forcesf
 
 if (pimple.momentumPredictor())
 {
-    solve
+    tmp<fvVectorMatrix> tpredictor
     (
         UEqn
      ==
@@ -105,6 +105,32 @@ if (pimple.momentumPredictor())
             forcesf - fvc::snGrad(p_rgh)*mesh.magSf()
         )
     );
+
+    if (momentumResidual == momentumResidualType::velocity)
+    {
+        // Each row by its diagonal: the same solution, but the solver's
+        // normalised residual becomes a velocity correction of every cell
+        // alike instead of the momentum residual, which the grains' density
+        // and viscosity dominate (see granularControls). The pressure
+        // correctors keep UEqn's own coefficients.
+        tpredictor.ref() *= DimensionedField<scalar, volMesh>
+        (
+            IOobject
+            (
+                "momentumRowScale",
+                runTime.timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh,
+            U.dimensions()/UEqn.dimensions(),
+            scalarField(1.0/UEqn.D())
+        );
+    }
+
+    solve(tpredictor);
 
     fvOptions.correct(U);
 }

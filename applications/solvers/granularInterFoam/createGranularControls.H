@@ -2,6 +2,9 @@
 // and checked in createFields.H, see granularControls)
 const scalar stressImplicitFactor = controls.stressImplicitFactor();
 
+typedef granularControls::momentumResidualType momentumResidualType;
+const momentumResidualType momentumResidual = controls.momentumResidual();
+
 typedef granularControls::viscosityInterpolationType viscosityInterpolationType;
 const viscosityInterpolationType viscosityInterpolation =
     controls.viscosityInterpolation();
@@ -10,3 +13,10 @@ const viscosityInterpolationType viscosityInterpolation =
 // The granular phase's rheology (any of the granularRheology family)
 const granularRheology& rheology =
     viscosityModels::muI::rheology(mixture.nuModel1(), mixture.phase1Name());
+
+
+// The Courant numbers by kind of cell (log, courant.dat) and the time step
+granularCourant courant
+(
+    alpha1, phi, controls.courantCells(), controls.maxAmbientCo()
+);

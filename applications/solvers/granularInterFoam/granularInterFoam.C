@@ -81,7 +81,10 @@ Description
       patchFluxes.dat there; and the field wallShearStress [Pa], the shear
       stress the flow exerts on each wall from the solver's own wall flux
       (-mu_b snGrad(U), tangential), written with the fields and averageable
-      with fieldAverage.
+      with fieldAverage; and courant.dat there, the largest Courant number
+      of the grains, the interface and the ambient, where, and what set the
+      step (granularCourant, which also holds only the grains and the
+      interface to maxCo with courantCells granular).
     - Progress (runProgress): every progressInterval seconds of wall time a
       line "Progress: t = 0.5 of 8 s (6.2 %), wall 1.2 s, about 17 s left";
       etc/customRegexp plots it and the diagnostics above with PyFoam
@@ -105,8 +108,13 @@ Usage
     stressImplicitFactor  1;            // [1, 100]
     viscosityInterpolation face;        // or linear, harmonic
     hydrostaticInitialisation true;     // hydrostatic p_rgh if it is uniform
+    momentumResidual      equation;     // or velocity: the U solve's residual
+                                        // per cell in velocity units
     progressInterval      5;            // [s] of wall time between progress
                                         // lines, 0: every step
+    courantCells          all;          // or granular: maxCo on the grains
+                                        // and the interface only
+    maxAmbientCo          2;            // the ambient's bound with granular
     slopeDriving                        // layers periodic along the slope
     {
         direction       (1 0 0);        // along the cyclic separation
@@ -139,6 +147,7 @@ Usage
 #include "slopeDriving.H"
 #include "runProgress.H"
 #include "fluxReconstruction.H"
+#include "granularCourant.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -198,9 +207,17 @@ int main(int argc, char *argv[])
         // The rheology's own bound (the nonlocal fluidity's t0; none for
         // localMuI)
         maxDeltaT = min(maxDeltaT, rheology.maxDeltaT());
-        #include "CourantNo.H"
-        #include "alphaCourantNo.H"
-        #include "setDeltaT.H"
+
+        // interFoam's Courant numbers, by kind of cell, and the step from
+        // the cells courantCells selects (granularCourant)
+        courant.update();
+        courant.setDeltaT
+        (
+            adjustTimeStep,
+            maxCo,
+            runTime.controlDict().get<scalar>("maxAlphaCo"),
+            maxDeltaT
+        );
 
         ++runTime;
 

@@ -23,12 +23,23 @@ Foam::granularControls::viscosityInterpolationNames
 });
 
 
+const Foam::Enum<Foam::granularControls::momentumResidualType>
+Foam::granularControls::momentumResidualNames
+({
+    { momentumResidualType::equation, "equation" },
+    { momentumResidualType::velocity, "velocity" },
+});
+
+
 const Foam::wordList Foam::granularControls::keywords
 ({
     "stressImplicitFactor",
     "viscosityInterpolation",
     "hydrostaticInitialisation",
+    "momentumResidual",
     "progressInterval",
+    "courantCells",
+    "maxAmbientCo",
     "slopeDriving"
 });
 
@@ -47,7 +58,10 @@ Foam::granularControls::granularControls(const dictionary& dict)
     stressImplicitFactor_(1),
     viscosityInterpolation_(viscosityInterpolationType::face),
     hydrostaticInitialisation_(true),
+    momentumResidual_(momentumResidualType::equation),
     progressInterval_(5),
+    courantCells_(granularCourant::cellSelection::all),
+    maxAmbientCo_(2),
     slopeDriving_(false),
     slopeDirection_(Zero)
 {
@@ -75,12 +89,36 @@ Foam::granularControls::granularControls(const dictionary& dict)
         "hydrostatic p_rgh when the initial one is uniform", true
     );
 
+    momentumResidual_ = granularInputChecks::getEnumOrDefault
+    (
+        dict, "momentumResidual",
+        "what the momentum predictor's linear solver converges",
+        momentumResidualNames,
+        momentumResidualType::equation
+    );
+
     progressInterval_ = granularInput::getOrDefault
     (
         dict, "progressInterval", dimTime,
         "wall-clock time between progress lines, 0 for every time step",
         granularInput::range::between(0, 1e6, true, true),
         5
+    );
+
+    courantCells_ = granularInputChecks::getEnumOrDefault
+    (
+        dict, "courantCells",
+        "cells the Courant limit maxCo applies to",
+        granularCourant::cellSelectionNames,
+        granularCourant::cellSelection::all
+    );
+
+    maxAmbientCo_ = granularInput::getOrDefault
+    (
+        dict, "maxAmbientCo", dimless,
+        "Courant bound of the ambient fluid with courantCells granular",
+        granularInput::range::between(0, 20, false, true),
+        2
     );
 
     const entry* slope = dict.findEntry("slopeDriving", keyType::LITERAL);

@@ -29,7 +29,19 @@ Description
       slopeDriving, which also checks it against the mesh's periodicity);
     - progressInterval: wall-clock time between two lines of the run's
       progress in the log, [0, 1e6] s, 0 for a line every time step
-      (default 5, see runProgress).
+      (default 5, see runProgress);
+    - momentumResidual: what the momentum predictor's linear solver
+      converges to its tolerance, equation (default, interFoam's: the
+      residual of the momentum equation, which the densest and most viscous
+      cells dominate, by the density ratio and more, so that a tolerance
+      leaves the air unconverged) or velocity (each row scaled by its
+      diagonal: the residual is a velocity correction, every cell weighted
+      alike; the same solution, another stopping point);
+    - courantCells: the cells the Courant limit maxCo applies to, all
+      (default, interFoam's) or granular (the grains and the interface,
+      the ambient fluid held to maxAmbientCo), see granularCourant;
+    - maxAmbientCo: the ambient fluid's Courant bound with courantCells
+      granular, (0, 20] (default 2; not used with all).
 
     It needs no mesh: granularCheckCase checks the file before meshing.
 
@@ -39,7 +51,10 @@ Usage
     stressImplicitFactor    1;              // [1, 100]
     viscosityInterpolation  face;           // face, linear or harmonic
     hydrostaticInitialisation true;
+    momentumResidual        velocity;       // equation or velocity
     progressInterval        5;              // [s] of wall time, [0, 1e6]
+    courantCells            granular;       // all or granular
+    maxAmbientCo            2;              // (0, 20]
     slopeDriving                            // periodic layers only
     {
         direction       (1 0 0);            // along the slope
@@ -55,6 +70,7 @@ SourceFiles
 #define granularControls_H
 
 #include "dictionary.H"
+#include "granularCourant.H"
 #include "Enum.H"
 #include "vector.H"
 #include "wordList.H"
@@ -86,6 +102,16 @@ public:
         static const Enum<viscosityInterpolationType>
             viscosityInterpolationNames;
 
+        //- What the momentum predictor's linear solver converges
+        enum class momentumResidualType
+        {
+            equation,
+            velocity
+        };
+
+        //- Their names in granularProperties
+        static const Enum<momentumResidualType> momentumResidualNames;
+
         //- The keywords of granularProperties
         static const wordList keywords;
 
@@ -106,8 +132,16 @@ private:
 
         bool hydrostaticInitialisation_;
 
+        momentumResidualType momentumResidual_;
+
         //- Wall-clock time between progress lines [s] (0: every step)
         scalar progressInterval_;
+
+        //- The cells of the Courant limit
+        granularCourant::cellSelection courantCells_;
+
+        //- The ambient fluid's Courant bound with granular courantCells
+        scalar maxAmbientCo_;
 
         //- Whether slopeDriving is given
         bool slopeDriving_;
@@ -153,10 +187,27 @@ public:
             return hydrostaticInitialisation_;
         }
 
+        momentumResidualType momentumResidual() const noexcept
+        {
+            return momentumResidual_;
+        }
+
         //- Wall-clock time between progress lines [s] (0: every step)
         scalar progressInterval() const noexcept
         {
             return progressInterval_;
+        }
+
+        //- The cells of the Courant limit
+        granularCourant::cellSelection courantCells() const noexcept
+        {
+            return courantCells_;
+        }
+
+        //- The ambient fluid's Courant bound with granular courantCells
+        scalar maxAmbientCo() const noexcept
+        {
+            return maxAmbientCo_;
         }
 
         //- Whether slopeDriving is given
