@@ -36,7 +36,9 @@ Description
       cells dominate, by the density ratio and more, so that a tolerance
       leaves the air unconverged) or velocity (each row scaled by its
       diagonal: the residual is a velocity correction, every cell weighted
-      alike; the same solution, another stopping point);
+      alike; the same solution, another stopping point; OpenFOAM cannot
+      scale a matrix with a face-flux correction, so U must not be in
+      fvSchemes' fluxRequired);
     - courantCells: the cells the Courant limit maxCo applies to, all
       (default, interFoam's) or granular (the grains and the interface,
       the ambient fluid held to maxAmbientCo), see granularCourant;
