@@ -74,5 +74,11 @@ def run_variants(tutorial: Path, root: Path, variants: list[Variant], processes:
                  solver: str = "granularInterFoam") -> list[Path]:
     """Run every variant in ``root/<name>`` on ``processes`` cores; cases in variant order."""
     root.mkdir(parents=True, exist_ok=True)
+    # PyFoam makes its log folder (~/.pyFoam/log) at its first run without exist_ok:
+    # two workers starting together on a machine where it is absent race, and one fails
+    # with FileExistsError. Made here, once, before the workers start
+    from PyFoam.Infrastructure.Hardcoded import assertDirectory, logDirectory
+
+    assertDirectory(logDirectory())
     with ProcessPoolExecutor(max_workers=processes) as pool:
         return list(pool.map(_run_one, [(tutorial, root, v, solver) for v in variants]))

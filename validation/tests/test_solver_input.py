@@ -217,8 +217,9 @@ def set_word(case: Path, file: str, keyword: str, old: str, new: str) -> None:
 SELECTIONS = [
     ("columnCollapse", "system/fvSolution", "solver", "PBiCGStab", "banana", "PBiCG"),
     ("columnCollapse", "system/fvSolution", "preconditioner", "DILU", "banana", "DILU"),
-    ("columnCollapse", "system/fvSolution", "solver", "PCG", "banana", "PCG"),
-    ("columnCollapse", "system/fvSolution", "preconditioner", "DIC", "banana", "FDIC"),
+    ("holyoakeChute38", "system/fvSolution", "solver", "PCG", "banana", "PCG"),
+    ("holyoakeChute38", "system/fvSolution", "preconditioner", "DIC", "banana", "FDIC"),
+    ("columnCollapse", "system/fvSolution", "solver", "GAMG", "banana", "GAMG"),
     ("columnCollapse", "system/fvSolution", "smoother", "symGaussSeidel", "banana",
      "GaussSeidel"),
     # PCG solves symmetric matrices only: U's is not
@@ -262,13 +263,15 @@ def test_check_case_refuses_unknown_selection(tmp_path: Path, name: str, file: s
 # Valid alternatives to the tutorials' choices the checks must accept: the file and its
 # substitutions (regular expression, replacement)
 ACCEPTED = {
-    # GAMG (in the symmetric tables) for the pressure, with its smoother
-    "GAMG": ("system/fvSolution", [(r"solver\s+PCG;\s+preconditioner\s+DIC;",
-                                    "solver GAMG; smoother GaussSeidel;")]),
+    # PCG for the pressure (the tutorial's GAMG), with its preconditioner
+    "PCG": ("system/fvSolution", [(r"solver\s+GAMG;\s+smoother\s+DIC;",
+                                   "solver PCG; preconditioner DIC;")]),
+    # GAMG with another smoother
+    "GAMG-smoother": ("system/fvSolution", [(r"smoother\s+DIC;", "smoother GaussSeidel;")]),
     # GAMG as the pressure solver's preconditioner: a sub-dictionary with its smoother
     "GAMG-preconditioner": ("system/fvSolution", [
-        (r"preconditioner\s+DIC;",
-         "preconditioner { preconditioner GAMG; smoother DICGaussSeidel; }")]),
+        (r"solver\s+GAMG;\s+smoother\s+DIC;",
+         "solver PCG; preconditioner { preconditioner GAMG; smoother DICGaussSeidel; }")]),
     # PCG (symmetric only) for U when the momentum predictor is off: U is not solved
     "no-predictor-PCG": ("system/fvSolution", [(r"momentumPredictor\s+yes;",
                                                 "momentumPredictor no;"),
@@ -279,7 +282,7 @@ ACCEPTED = {
     "writeTime": ("system/controlDict", [(r"(?<=executeControl)(\s+)timeStep;",
                                           r"\1writeTime;")]),
     # An absolute tolerance of 0 (as in many of OpenFOAM's tutorials) with a relTol > 0
-    "tolerance-0": ("system/fvSolution", [(r"tolerance\s+1e-12;\s+relTol\s+0;",
+    "tolerance-0": ("system/fvSolution", [(r"tolerance\s+1e-6;\s+relTol\s+0;",
                                             "tolerance 0; relTol 0.01;")]),
     # The explicit MULES limiter defaults to 3 iterations (the semi-implicit one has none)
     "no-nLimiterIter": ("system/fvSolution", [(r"MULESCorr\s+yes;", "MULESCorr no;"),
@@ -329,7 +332,7 @@ def test_check_case_refuses_tolerance_0_with_relTol_0(tmp_path: Path) -> None:
     residual; tolerance 0 with a relTol > 0 is accepted (test above).
     """
     case = copy_case(TUTORIALS / "columnCollapse", tmp_path / "columnCollapse")
-    substitute(case, "system/fvSolution", r"tolerance\s+1e-12;", "tolerance 0;")
+    substitute(case, "system/fvSolution", r"tolerance\s+1e-6;", "tolerance 0;")
     returncode, out = check_case(case)
     assert returncode == 1, out[-3000:]
     message = out[out.index("FOAM FATAL IO ERROR"):]
@@ -348,7 +351,7 @@ def test_solver_runs_entries_openfoam_defaults_or_ignores(tutorial) -> None:
     case = tutorial("columnCollapse", endTime="0.05", writeInterval="0.05")
     substitute(case, "system/fvSolution", r"MULESCorr\s+yes;", "MULESCorr no;")
     substitute(case, "system/fvSolution", r"\n\s*nLimiterIter\s+10;", "")
-    substitute(case, "system/fvSolution", r"tolerance\s+1e-12;\s+relTol\s+0;",
+    substitute(case, "system/fvSolution", r"tolerance\s+1e-6;\s+relTol\s+0;",
                "tolerance 0; relTol 0.01;")
     substitute(case, "system/controlDict", r"^writeControl(\s+)adjustableRunTime;",
                r"writeControl\1timeStep;")

@@ -58,6 +58,12 @@ def _run_both(tutorial, axis_as_wall: bool) -> dict[str, Path]:
         set_entry(case, "constant/granularProperties", "hydrostaticInitialisation", "false")
         # interFoam interpolates the cell mixture viscosity to the faces
         set_entry(case, "constant/granularProperties", "viscosityInterpolation", "linear")
+        # and stops the momentum solve on OpenFOAM's normalised residual, here to
+        # 1e-12 (UFinal, the one outer corrector's, takes precedence over "U.*"), so
+        # that what differs is the equations, not where two solves stopped
+        set_entry(case, "constant/granularProperties", "momentumResidual", "equation")
+        set_entry(case, "system/fvSolution", "solvers.UFinal",
+                  "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }")
         run([solver], cwd=case)
         cases[solver] = case / "0.005"
     return cases
