@@ -153,7 +153,8 @@ Per time step, on the slowest rank (the largest piece, with the most halo):
   (shared memory bandwidth and caches; fine chute, measured): the ranks of one node
   share their memory the same way.
 - H: halo exchanges per step (MPI_Isend per rank and neighbour), C: collectives per step
-  (MPI_Allreduce, MPI_Alltoall and the blocking sends of gathers and scatters), b: bytes per
+  (MPI_Allreduce, MPI_Alltoall(v), MPI_Gatherv, MPI_Scatterv, MPI_Bcast, MPI_Reduce and
+  the blocking sends of gathers and scatters), b: bytes per
   processor face per exchange; counted on the 2-rank runs of the default and fine chutes
   and extrapolated to the 2M mesh linearly in the linear-solver iterations per step (H
   and C grow with them: each iteration exchanges a halo and reduces).
@@ -403,17 +404,20 @@ def mpi_counts(c: Case, base: Path) -> dict[str, float]:
 
     halo = per_step("Isend", 0)
     halo_bytes = per_step("Isend", 0, 1)
-    collectives = (per_step("Allreduce", 0) + per_step("Alltoall", 0)
-                   + per_step("Send", 0) + per_step("Send", 1) + per_step("Bsend", 0)
-                   + per_step("Bsend", 1))
+    # Collectives and the blocking point-to-point calls of gathers and scatters (both
+    # ranks' sends: the master's and the other's)
+    gathers = sum(per_step(kind, rank) for kind in ("Send", "Bsend", "Ssend")
+                  for rank in (0, 1))
+    vector = sum(per_step(kind, 0) for kind in ("Alltoallv", "Allgather", "Allgatherv",
+                                                  "Gatherv", "Scatterv", "Bcast", "Reduce"))
+    collectives = per_step("Allreduce", 0) + per_step("Alltoall", 0) + vector + gathers
     iterations = {k: (its_long.get(k, 0) - its_short.get(k, 0)) / n
                   for k in set(its_long) | set(its_short)}
     return {"halo exchanges/step": halo, "halo bytes/step": halo_bytes,
             "bytes per face per exchange": halo_bytes / halo / pieces.processor_faces[0],
             "collectives/step": collectives, "Allreduce/step": per_step("Allreduce", 0),
             "Alltoall/step": per_step("Alltoall", 0),
-            "gather-scatter sends/step": collectives - per_step("Allreduce", 0)
-            - per_step("Alltoall", 0),
+            "gather-scatter sends/step": gathers, "other collectives/step": vector,
             "iterations/step": sum(iterations.values()),
             **{f"{k} iterations/step": v for k, v in sorted(iterations.items())}}
 
@@ -597,9 +601,8 @@ def fine_mean_dt() -> float:
     if not path.is_file():
         raise FileNotFoundError(f"{path}: run benchmarks/run (its chute benchmark) first")
     table = pd.read_csv(path)
-    rows = table[table["mesh"] == "fine"]
-    if "settings" in table:
-        rows = rows[rows["settings"] == "now"]
+    rows = table[(table["mesh"] == "fine") & (table.get("settings") == "now")] \
+        if "settings" in table else table.iloc[0:0]
     if rows.empty:
         raise ValueError(f"{path}: no fine-mesh row of today's settings: run benchmarks/run")
     return float(rows["mean dt [s]"].iloc[0])

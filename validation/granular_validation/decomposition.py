@@ -78,9 +78,11 @@ def write_decompose_dict(case: str | os.PathLike[str], pieces: int, method: str,
 def read_decompose_log(text: str, source: str = "decomposePar log") -> Decomposition:
     """The pieces decomposePar reports in its log (``text``)."""
     method = re.search(r"^Selecting decompositionMethod (\w+)", text, re.MULTILINE)
-    blocks = re.findall(r"^Processor (\d+)\n(.*?)(?=^Processor \d+\n|^Number of processor faces)",
-                        text, re.MULTILINE | re.DOTALL)
     total = re.search(r"^Number of processor faces = (\d+)", text, re.MULTILINE)
+    # Each piece's statistics, before the totals ("Processor N" and its lines; a piece
+    # without cells on one line, "Processor N: Number of cells = 0")
+    blocks = re.findall(r"^Processor (\d+)(?:\n|: )(.*?)(?=^Processor \d+(?:\n|: )|\Z)",
+                        text[:total.start()] if total else "", re.MULTILINE | re.DOTALL)
     if method is None or not blocks or total is None:
         raise FoamOutputError(f"{source}: no decomposition reported:\n{text[-2000:]}")
     cells, faces, neighbours = [], [], []
@@ -91,6 +93,9 @@ def read_decompose_log(text: str, source: str = "decomposePar log") -> Decomposi
         for key in ("Number of cells", "Number of processor faces",
                     "Number of processor patches"):
             match = re.search(rf"{key} = (\d+)", body)
+            if match is None and key != "Number of cells" and values["Number of cells"] == 0:
+                values[key] = 0  # an empty piece reports only its cells
+                continue
             if match is None:
                 raise FoamOutputError(f"{source}: processor {number} reports no '{key}'")
             values[key] = int(match.group(1))
@@ -101,9 +106,8 @@ def read_decompose_log(text: str, source: str = "decomposePar log") -> Decomposi
                          int(total.group(1)))
 
 
-#: scotch 7 partitions with threads, and its threaded runs differ from run to run (the
-#: chute in 4 pieces: 768 to 832 processor faces over 8 runs); one thread gives the same
-#: decomposition every time. decompose() uses SCOTCH_PTHREAD_NUMBER from the environment
+#: scotch 7 partitions with threads, and its threaded runs differ from run to run
+#: (doc/parallel.md); one thread gives the same decomposition every time. decompose() uses SCOTCH_PTHREAD_NUMBER from the environment
 #: when it is set, this otherwise
 SCOTCH_THREADS = "1"
 

@@ -294,6 +294,10 @@ BAD_SOLVER_INPUT = [
      "maxAmbientCo", "0", "maxAmbientCo"),
     ("ambient Courant bound above 20", "columnCollapse", "constant/granularProperties",
      "maxAmbientCo", "50", "maxAmbientCo"),
+    # The velocity residual scales the matrix's rows, which OpenFOAM cannot with the
+    # face-flux correction of a fluxRequired U (it stopped at the first step with a trace)
+    ("momentum residual velocity with U flux required", "columnCollapse", "system/fvSchemes",
+     "fluxRequired", "{ default no; U; }", "momentumResidual"),
     ("zero slope direction", "inclinedPlane", "constant/granularProperties",
      "slopeDriving.direction", "(0 0 0)", "direction"),
     ("side-wall width zero", "SSH", "constant/fvOptions", f"{FV}.W", "0", "W"),

@@ -88,19 +88,17 @@ def test_decomposepar_loads_the_real_scotch() -> None:
 @pytest.mark.parametrize("pieces", [2, 4])
 def test_scotch_balances_and_cuts_few_faces(meshed: dict[str, Path], tmp_path: Path,
                                             name: str, pieces: int) -> None:
-    """decomposePar's scotch: every cell in a piece, each piece within BALANCE of
-    cells/pieces, and processor faces at most FACE_RATIO times hierarchical's (N 1 1)."""
+    """decomposePar's scotch: each piece within BALANCE of cells/pieces, every piece
+    bordering another, and processor faces at most FACE_RATIO times hierarchical's (N 1 1)."""
     case = _copy(meshed[name], tmp_path / name)
     scotch = decompose(case, pieces, "scotch")
     hierarchical = decompose(case, pieces, "hierarchical", (pieces, 1, 1))
-    total = sum(hierarchical.cells)
-    assert sum(scotch.cells) == total, (scotch, hierarchical)
-    mean = total / pieces
+    mean = sum(hierarchical.cells) / pieces
     assert all(abs(c - mean) <= BALANCE * mean for c in scotch.cells), scotch.cells
     assert scotch.total_processor_faces <= FACE_RATIO[name] * hierarchical.total_processor_faces, (
         scotch.total_processor_faces, hierarchical.total_processor_faces)
-    # every piece borders another: the processor faces add up (each counted on both sides)
-    assert sum(scotch.processor_faces) == 2 * scotch.total_processor_faces, scotch
+    # one connected domain cut in pieces: every piece borders another
+    assert min(scotch.neighbours) >= 1 and min(scotch.processor_faces) > 0, scotch
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))

@@ -5,6 +5,25 @@ const scalar stressImplicitFactor = controls.stressImplicitFactor();
 typedef granularControls::momentumResidualType momentumResidualType;
 const momentumResidualType momentumResidual = controls.momentumResidual();
 
+// The velocity residual scales the momentum matrix's rows, which OpenFOAM
+// refuses (with a stack trace, at the first step) for a matrix carrying the
+// face-flux correction that fvSchemes' fluxRequired asks for
+if
+(
+    momentumResidual == momentumResidualType::velocity
+ && mesh.fluxRequired(U.name())
+)
+{
+    granularInput::fail
+    (
+        controls.dict(), "momentumResidual",
+        "velocity scales the rows of the momentum matrix, which OpenFOAM "
+        "cannot do with the face-flux correction asked for by "
+        + U.name() + " in fluxRequired of system/fvSchemes: remove "
+        + U.name() + " from fluxRequired or set momentumResidual equation"
+    );
+}
+
 typedef granularControls::viscosityInterpolationType viscosityInterpolationType;
 const viscosityInterpolationType viscosityInterpolation =
     controls.viscosityInterpolation();

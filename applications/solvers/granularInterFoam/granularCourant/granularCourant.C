@@ -55,8 +55,7 @@ Foam::granularCourant::granularCourant
     alphaCoNum_(0),
     meanAlphaCoNum_(0),
     kindCo_(Zero),
-    kindWhere_(Zero),
-    limiting_(-1)
+    kindWhere_(Zero)
 {
     if (Pstream::master())
     {

@@ -30,17 +30,18 @@ Description
       also held to maxAlphaCo;
     - granular: the grains and the interface (alpha >= 0.01), held to maxCo
       and maxAlphaCo, and the ambient to its own, larger bound maxAmbientCo.
-      In a collapse the air over the column is pushed faster than the
-      grains move and sets many of the steps with 'all'. The interface
-      moves with the grains and keeps its Courant bound; traces of grains
-      below alpha 0.01 in the faster air stay bounded with the
-      semi-implicit MULES of the tutorials (MULESCorr yes: an implicit
-      upwind predictor); the air's momentum is implicit (Euler). maxAmbientCo bounds the air's
-      transport error, which feeds back on the grains only through the
-      interface. Whether the air's velocity is physical, and so bounded,
-      depends on the case: over a chute's surface near its free outlet it
-      grew with the Courant number it was allowed, at the same step, so the
-      chute tutorial keeps 'all' (the step is then set by that air).
+      In a collapse or a chute the air over the grains is pushed faster
+      than the grains move and sets many of the steps with 'all'. The
+      interface moves with the grains and keeps its Courant bound; the
+      traces of grains below alpha 0.01 in the faster air stay bounded with
+      the semi-implicit MULES (MULESCorr yes: an implicit upwind predictor)
+      and the air's momentum is implicit (Euler), but they are carried
+      further per step: over a collapsing column they left through the open
+      top. maxAmbientCo bounds the air's transport error, which feeds back
+      on the grains through the interface. Whether the air's velocity is
+      physical, and so bounded, depends on the case: over a chute's surface
+      near its free outlet it grew with the Courant number it was allowed.
+      The tutorials therefore keep 'all' (doc/validation.md, "Speed").
 
     The step follows interFoam's rule (setDeltaT.H): the factor
     min(limit/Co) over the limits, a rise damped to 1 + 0.1 factor and at
@@ -148,9 +149,6 @@ private:
         //- Largest Co of each kind of cell (0 where none) and where
         FixedList<scalar, 3> kindCo_;
         FixedList<point, 3> kindWhere_;
-
-        //- The kind of cells that set the last step (-1: maxDeltaT did)
-        label limiting_;
 
         //- courant.dat (master only)
         autoPtr<OFstream> file_;
