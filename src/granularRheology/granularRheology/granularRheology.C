@@ -226,13 +226,28 @@ void Foam::granularRheology::updateStatistics()
 
 void Foam::granularRheology::update()
 {
-    gradU_ = fvc::grad(U_);
+    // Every change of U's values (a solve, an assignment, its boundary
+    // conditions) gives it a new event number, as for OpenFOAM's own cached
+    // gradients (gradScheme::grad). The gradient exchanges processor-patch
+    // values: every rank computes it if any rank's U changed
+    const bool changed = returnReduce
+    (
+        gradUEvent_ != U_.eventNo() || U_.mesh().changing(),
+        orOp<bool>()
+    );
 
-    strainRate(gradU_.primitiveField(), gammaDot_.primitiveFieldRef());
-    auto& gammaDotBf = gammaDot_.boundaryFieldRef();
-    forAll(gammaDotBf, patchi)
+    if (changed)
     {
-        strainRate(gradU_.boundaryField()[patchi], gammaDotBf[patchi]);
+        gradU_ = fvc::grad(U_);
+
+        strainRate(gradU_.primitiveField(), gammaDot_.primitiveFieldRef());
+        auto& gammaDotBf = gammaDot_.boundaryFieldRef();
+        forAll(gammaDotBf, patchi)
+        {
+            strainRate(gradU_.boundaryField()[patchi], gammaDotBf[patchi]);
+        }
+
+        gradUEvent_ = U_.eventNo();
     }
 
     correctViscosity();
@@ -417,6 +432,7 @@ Foam::granularRheology::granularRheology
         U.mesh(),
         dimensionedTensor("gradU", dimless/dimTime, Zero)
     ),
+    gradUEvent_(-1),
     gammaDot_(makeField("gammaDot", U.mesh(), dimless/dimTime, 0)),
     I_(makeField("I", U.mesh(), dimless, 0)),
     muI_(makeField("muI", U.mesh(), dimless, 0)),

@@ -226,6 +226,12 @@ protected:
         //  the solver's explicit stress so that it is computed once
         volTensorField gradU_;
 
+        //- U's event number when gradU_ and gammaDot_ were computed (-1:
+        //  never). interFoam's alpha equations correct the mixture after
+        //  each alpha sub-step, U unchanged since the last momentum solve:
+        //  its gradient and strain rate are then those of the last update
+        label gradUEvent_;
+
         volScalarField gammaDot_;
         volScalarField I_;
         volScalarField muI_;
