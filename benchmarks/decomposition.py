@@ -95,9 +95,7 @@ class Case:
     @property
     def cells(self) -> int:
         if self.tutorial == "holyoakeChute38":
-            s = {**dict(zip(("nx", "ny", "nzIn", "nzAir"), map(str, rb.CHUTE_MESHES["default"]))),
-                 **self.settings}
-            return int(s["nx"]) * int(s["ny"]) * (int(s["nzIn"]) + int(s["nzAir"]))
+            return rb._chute_cells(_variant(self, "serial"))
         return 8000  # the silo's 50 x 160 at dx = d = 1 mm (half domain)
 
 
@@ -440,8 +438,8 @@ def _gnu_time(cmd: list[str], cwd: Path, timeout: float = 3600) -> tuple[str, fl
 # --------------------------------------------------------------------------------------
 
 def chute_2m_cells() -> int:
-    nx, ny, nz_in, nz_air = CHUTE_2M
-    return nx * ny * (nz_in + nz_air)
+    return rb._chute_cells(rb.Variant("chute-2M", "holyoakeChute38", "granularInterFoam",
+                                      _chute_settings(CHUTE_2M)))
 
 
 def chute_2m_case() -> tuple[Path, dict[str, float]]:
