@@ -87,8 +87,9 @@ PROFILING = "{ active true; cpuInfo false; memInfo false; sysInfo false; }"
 #: The tutorials' linear solvers and Courant limit before the speed work (issue 16, from
 #: commit 5b08afe): "-before" variants put them back, so that each table shows the change
 #: side by side. U to an absolute 1e-12 of the momentum residual, p_rgh by conjugate
-#: gradients, every cell held to maxCo. The exact keywords UFinal and p_rghFinal take precedence over the tutorials'
-#: "U.*" and $p_rgh.
+#: gradients, every cell held to maxCo, two pressure correctors (the chute now runs four).
+#: The exact keywords UFinal and p_rghFinal take precedence over the tutorials' "U.*" and
+#: $p_rgh.
 BEFORE: tuple[tuple[str, str, str], ...] = (
     ("system/fvSolution", "solvers.U",
      "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }"),
@@ -100,6 +101,7 @@ BEFORE: tuple[tuple[str, str, str], ...] = (
      "{ solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }"),
     ("constant/granularProperties", "courantCells", "all"),
     ("constant/granularProperties", "momentumResidual", "equation"),
+    ("system/fvSolution", "PIMPLE.nCorrectors", "2"),
 )
 
 
@@ -768,10 +770,12 @@ def main(argv: list[str]) -> int:
                "assembly, the rheology, MULES, diagnostics. 'ratio' compares the whole step with the stock interFoam run of "
                "the same settings ('-before' with '-before'), 'ratio of other' the part outside "
                "the linear solvers. Peak RSS of serial runs (GNU time).",
-               "Settings: 'now' the tutorials' (p_rgh by GAMG, U by PBiCGStab to 1e-6 with "
+               "Settings: 'now' the tutorials' (the collapse's p_rgh by GAMG, the chute's by "
+               "PCG to 1e-12 with four pressure correctors; U by PBiCGStab to 1e-6 with "
                "momentumResidual velocity: the residual a velocity correction); '-before' "
-               "rows those of commit 5b08afe (p_rgh by PCG, U to an absolute 1e-12 of the "
-               "momentum residual, courantCells all). Both solvers read the same fvSolution; "
+               "rows those of commit 5b08afe (p_rgh by PCG to 1e-10, two pressure correctors, "
+               "U to an absolute 1e-12 of the momentum residual, courantCells all). Both "
+               "solvers read the same fvSolution; "
                "stock interFoam has no momentumResidual, so its U stops at 1e-6 of the "
                "momentum residual. The granular viscosity (up to etaMax) makes the momentum "
                "matrix far stiffer than the Newtonian grains' nu 1e-4 m2/s.",

@@ -4,7 +4,9 @@ granularInterFoam's granularCourant writes, every step, the largest Courant numb
 grains, the interface and the ambient fluid, and which of them set the next step
 (postProcessing/granularDiagnostics/<t>/courant.dat, and the log). ``courantCells
 granular`` (constant/granularProperties) holds the grains and the interface to maxCo and
-the ambient fluid to maxAmbientCo. The suite's column collapse (a = 1) is run both ways.
+the ambient fluid to maxAmbientCo. The suite's column collapse (a = 1) is run both ways;
+the coarse chute with a large maxAmbientCo and two or the tutorial's four pressure
+correctors.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ import pytest
 
 from conftest import TUTORIALS, run
 from granular_validation import collapse, study
-from granular_validation.caseinfo import read_case_settings
+from granular_validation.caseinfo import read_case_settings, set_entry
 
 KINDS = ("grains", "interface", "ambient")
 
@@ -38,13 +40,27 @@ def read_courant(case: Path) -> pd.DataFrame:
     return pd.read_csv(path, sep="\t", comment="#", header=None, names=names)
 
 
-def _run(root: Path, name: str, courant_cells: str) -> Path:
-    case = study.prepare(TUTORIALS / "columnCollapse", root / name, SETTINGS)
+#: The coarse chute of tests/test_chute.py for 2 s: the layer fills the chute and its
+#: surface reaches the outlet
+CHUTE_SETTINGS = {"nx": "40", "ny": "8", "nzIn": "6", "nzAir": "4", "endTime": "2",
+                  "writeInterval": "2"}
+
+#: The air's bound in the chute runs: large enough that the air, not its bound, shows
+#: how fast it moves
+CHUTE_AMBIENT_CO = 8.0
+
+
+def _set_courant_cells(case: Path, courant_cells: str, max_ambient_co: float) -> None:
     properties = case / "constant" / "granularProperties"
     text = re.sub(r"^courantCells\s+\w+;\s*$", "", properties.read_text(), flags=re.M)
     text = re.sub(r"^maxAmbientCo\s+[^;]+;\s*$", "", text, flags=re.M)
     properties.write_text(text + f"\ncourantCells {courant_cells};\n"
-                          f"maxAmbientCo {MAX_AMBIENT_CO:g};\n")
+                          f"maxAmbientCo {max_ambient_co:g};\n")
+
+
+def _run(root: Path, name: str, courant_cells: str) -> Path:
+    case = study.prepare(TUTORIALS / "columnCollapse", root / name, SETTINGS)
+    _set_courant_cells(case, courant_cells, MAX_AMBIENT_CO)
     run(["granularInterFoam"], cwd=case)
     return case
 
@@ -120,3 +136,39 @@ def test_granular_courant_limit_keeps_the_answers(runs) -> None:
     assert results["granular"].runout == pytest.approx(results["all"].runout, rel=0.01)
     assert results["granular"].height == pytest.approx(results["all"].height, rel=0.01)
     assert results["granular"].volume_change < 1e-8
+
+
+def _chute_run(root: Path, n_correctors: int | None) -> pd.DataFrame:
+    """courant.dat of the coarse chute with courantCells granular and maxAmbientCo 8, with
+    ``n_correctors`` pressure correctors (None: the tutorial's)."""
+    case = study.prepare(TUTORIALS / "holyoakeChute38",
+                         root / f"chute-{n_correctors or 'tutorial'}", CHUTE_SETTINGS)
+    _set_courant_cells(case, "granular", CHUTE_AMBIENT_CO)
+    if n_correctors is not None:
+        set_entry(case, "system/fvSolution", "PIMPLE.nCorrectors", str(n_correctors))
+    run(["granularInterFoam"], cwd=case)
+    return read_courant(case)
+
+
+@pytest.mark.needs_build
+def test_chute_air_stays_bounded_with_enough_pressure_correctors(tmp_path: Path) -> None:
+    """The air over a chute's surface, allowed a Courant number of 8 (courantCells
+    granular), is dragged by the surface: with the tutorial's four pressure correctors its
+    largest Courant number stays near the grains' (median ratio over the steps from 0.5 s
+    below 2.5; measured 1.7) and never reaches its bound (largest 5.1). With two, the
+    pressure-velocity coupling of a phase 1560 times lighter than the grains does not
+    converge at such Courant numbers and the air runs away with the step: the median ratio
+    exceeds 10 (measured 37; the air's Courant number reached 84 and set 200 steps). The
+    ratio of the same step's two Courant numbers is a ratio of velocities over cell sizes,
+    free of the step itself."""
+    tutorial_correctors = _chute_run(tmp_path, None)
+    two_correctors = _chute_run(tmp_path, 2)
+    ratios = {}
+    for name, table in (("tutorial", tutorial_correctors), ("two", two_correctors)):
+        flowing = table[table["Time"] >= 0.5]
+        assert len(flowing) > 100, len(flowing)
+        ratios[name] = float((flowing["ambientCo"] / flowing["grainsCo"]).median())
+    assert ratios["tutorial"] < 2.5, ratios
+    assert tutorial_correctors["ambientCo"].max() < CHUTE_AMBIENT_CO
+    assert not (tutorial_correctors["limitedBy"] == "ambient").any()
+    assert ratios["two"] > 10, ratios

@@ -38,10 +38,13 @@ Description
       and the air's momentum is implicit (Euler), but they are carried
       further per step: over a collapsing column they left through the open
       top. maxAmbientCo bounds the air's transport error, which feeds back
-      on the grains through the interface. Whether the air's velocity is
-      physical, and so bounded, depends on the case: over a chute's surface
-      near its free outlet it grew with the Courant number it was allowed.
-      The tutorials therefore keep 'all' (doc/validation.md, "Speed").
+      on the grains through the interface. The air's velocity stays
+      bounded only if the pressure correctors (PIMPLE nCorrectors) converge
+      its coupling to the pressure, which for a phase a thousand times
+      lighter than the grains takes more of them the larger its Courant
+      number: over a chute's surface, with two, it grew with the Courant
+      number it was allowed; with four it stays near the grains'. The
+      tutorials keep 'all' (doc/validation.md, "Speed").
 
     The step follows interFoam's rule (setDeltaT.H): the factor
     min(limit/Co) over the limits, a rise damped to 1 + 0.1 factor and at
@@ -53,7 +56,9 @@ Description
 
     Test: validation/tests/test_time_step.py (the log and courant.dat name
     the cells that set the step and the step follows the limits exactly;
-    the granular limit keeps a collapse's front and height within 1 %).
+    the granular limit keeps a collapse's front and height within 1 %; the
+    chute's air stays bounded under a large maxAmbientCo with the
+    tutorial's four pressure correctors, and runs away with two).
 
 Usage
     constant/granularProperties:
