@@ -40,10 +40,10 @@ def read_courant(case: Path) -> pd.DataFrame:
     return pd.read_csv(path, sep="\t", comment="#", header=None, names=names)
 
 
-#: The coarse chute of tests/test_chute.py for 2 s: the layer fills the chute and its
-#: surface reaches the outlet
+#: The coarse mesh of tests/test_chute.py for 2 s: the layer drains and refills the chute
+#: and roll waves reach the outlet (averages, unused here, from 0.5 s: within the run)
 CHUTE_SETTINGS = {"nx": "40", "ny": "8", "nzIn": "6", "nzAir": "4", "endTime": "2",
-                  "writeInterval": "2"}
+                  "averageStart": "0.5", "writeInterval": "2"}
 
 #: The air's bound in the chute runs: large enough that the air, not its bound, shows
 #: how fast it moves
@@ -155,12 +155,12 @@ def test_chute_air_stays_bounded_with_enough_pressure_correctors(tmp_path: Path)
     """The air over a chute's surface, allowed a Courant number of 8 (courantCells
     granular), is dragged by the surface: with the tutorial's four pressure correctors its
     largest Courant number stays near the grains' (median ratio over the steps from 0.5 s
-    below 2.5; measured 1.7) and never reaches its bound (largest 5.1). With two, the
-    pressure-velocity coupling of a phase 1560 times lighter than the grains does not
-    converge at such Courant numbers and the air runs away with the step: the median ratio
-    exceeds 10 (measured 37; the air's Courant number reached 84 and set 200 steps). The
-    ratio of the same step's two Courant numbers is a ratio of velocities over cell sizes,
-    free of the step itself."""
+    below 2.5; measured 1.7), never reaches its bound (largest 5.1) and so sets no step.
+    With two, the pressure-velocity coupling of a phase 1560 times lighter than the grains
+    does not converge at such Courant numbers and the air runs away with the step: the
+    median ratio exceeds 10 (measured 37; the air's Courant number reached 84 and set 200
+    steps). The ratio of the same step's two Courant numbers is a ratio of velocities over
+    cell sizes, free of the step itself."""
     tutorial_correctors = _chute_run(tmp_path, None)
     two_correctors = _chute_run(tmp_path, 2)
     ratios = {}
