@@ -599,7 +599,7 @@ def fine_mean_dt() -> float:
     if not path.is_file():
         raise FileNotFoundError(f"{path}: run benchmarks/run (its chute benchmark) first")
     table = pd.read_csv(path)
-    rows = table[(table["mesh"] == "fine") & (table.get("settings") == "now")] \
+    rows = table[(table["mesh"] == "fine") & (table["settings"] == "now")] \
         if "settings" in table else table.iloc[0:0]
     if rows.empty:
         raise ValueError(f"{path}: no fine-mesh row of today's settings: run benchmarks/run")

@@ -66,6 +66,10 @@ def foam_environment(request: pytest.FixtureRequest) -> None:
 #: every copy (:func:`copy_case`, the ``tutorial`` fixture) before a test's own settings
 SUITE_SETTINGS: dict[str, dict[str, str]] = {"columnCollapse": collapse.SMALL_SETTINGS}
 
+#: The suite's coarse chute mesh (holyoakeChute38, 40 × 8 × (6 + 4) cells over the
+#: tutorial's 3 m × 0.2 m chute): the tests of the chute's balances, restart and air
+COARSE_CHUTE_MESH: dict[str, str] = {"nx": "40", "ny": "8", "nzIn": "6", "nzAir": "4"}
+
 
 def run_test_application(case: Path, *options: str) -> list[str]:
     """Run Test-granularRheology with options in case; assert it exited 0 and printed no

@@ -11,7 +11,7 @@ import re
 
 import numpy as np
 
-from conftest import run
+from conftest import COARSE_CHUTE_MESH, run
 from granular_validation import chute, foamio
 
 
@@ -26,7 +26,7 @@ def test_coarse_chute_balances_mass_and_momentum(tutorial) -> None:
     first steps before the outlet's initial value was the inflow velocity; 1 + 1.7e-5 with
     the four pressure correctors' longer steps and the pressure to 1e-10 instead of 1e-12).
     """
-    case = tutorial("holyoakeChute38", nx=40, ny=8, nzIn=6, nzAir=4, endTime=4,
+    case = tutorial("holyoakeChute38", **COARSE_CHUTE_MESH, endTime=4,
                     averageStart=3, writeInterval=4)
     log = run(["granularInterFoam"], cwd=case).stdout
     result, tables = chute.evaluate(case)
@@ -86,8 +86,7 @@ def test_chute_restart_continues_run_and_averages(tutorial) -> None:
     1e-12, which the roll waves amplify to a different wave pattern within a second)."""
     from conftest import set_entry
 
-    settings = dict(nx=40, ny=8, nzIn=6, nzAir=4, endTime=2, averageStart=0.5,
-                    writeInterval=1)
+    settings = dict(**COARSE_CHUTE_MESH, endTime=2, averageStart=0.5, writeInterval=1)
     full = tutorial("holyoakeChute38", **settings)
     full = full.rename(full.parent / "uninterrupted")
     parts = tutorial("holyoakeChute38", **{**settings, "endTime": 1})

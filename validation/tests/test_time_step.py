@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import TUTORIALS, run
+from conftest import COARSE_CHUTE_MESH, TUTORIALS, run
 from granular_validation import collapse, study
 from granular_validation.caseinfo import read_case_settings, set_entry
 
@@ -42,8 +42,8 @@ def read_courant(case: Path) -> pd.DataFrame:
 
 #: The coarse mesh of tests/test_chute.py for 2 s: the layer drains and refills the chute
 #: and roll waves reach the outlet (averages, unused here, from 0.5 s: within the run)
-CHUTE_SETTINGS = {"nx": "40", "ny": "8", "nzIn": "6", "nzAir": "4", "endTime": "2",
-                  "averageStart": "0.5", "writeInterval": "2"}
+CHUTE_SETTINGS = {**COARSE_CHUTE_MESH, "endTime": "2", "averageStart": "0.5",
+                  "writeInterval": "2"}
 
 #: The air's bound in the chute runs: large enough that the air, not its bound, shows
 #: how fast it moves
