@@ -87,7 +87,8 @@ PROFILING = "{ active true; cpuInfo false; memInfo false; sysInfo false; }"
 #: The tutorials' linear solvers and Courant limit before the speed work (issue 16, from
 #: commit 5b08afe): "-before" variants put them back, so that each table shows the change
 #: side by side. U to an absolute 1e-12 of the momentum residual, p_rgh by conjugate
-#: gradients, every cell held to maxCo, two pressure correctors (the chute now runs four).
+#: gradients, every cell held to maxCo, two pressure correctors (the chute now runs four),
+#: the non-orthogonal corrections computed (the chute's box mesh now drops them).
 #: The exact keywords UFinal and p_rghFinal take precedence over the tutorials' "U.*" and
 #: $p_rgh.
 BEFORE: tuple[tuple[str, str, str], ...] = (
@@ -102,6 +103,8 @@ BEFORE: tuple[tuple[str, str, str], ...] = (
     ("constant/granularProperties", "courantCells", "all"),
     ("constant/granularProperties", "momentumResidual", "equation"),
     ("system/fvSolution", "PIMPLE.nCorrectors", "2"),
+    ("system/fvSchemes", "laplacianSchemes.default", "Gauss linear corrected"),
+    ("system/fvSchemes", "snGradSchemes.default", "corrected"),
 )
 
 
@@ -771,10 +774,12 @@ def main(argv: list[str]) -> int:
                "the same settings ('-before' with '-before'), 'ratio of other' the part outside "
                "the linear solvers. Peak RSS of serial runs (GNU time).",
                "Settings: 'now' the tutorials' (the collapse's p_rgh by GAMG, the chute's by "
-               "PCG to 1e-12 with four pressure correctors; U by PBiCGStab to 1e-6 with "
+               "PCG to 1e-12 with four pressure correctors and, on its box mesh, uncorrected "
+               "Laplacians and surface-normal gradients; U by PBiCGStab to 1e-6 with "
                "momentumResidual velocity: the residual a velocity correction); '-before' "
                "rows those of commit 5b08afe (p_rgh by PCG to 1e-10, two pressure correctors, "
-               "U to an absolute 1e-12 of the momentum residual, courantCells all). Both "
+               "U to an absolute 1e-12 of the momentum residual, courantCells all, the "
+               "non-orthogonal corrections computed). Both "
                "solvers read the same fvSolution; "
                "stock interFoam has no momentumResidual, so its U stops at 1e-6 of the "
                "momentum residual. The granular viscosity (up to etaMax) makes the momentum "

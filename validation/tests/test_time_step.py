@@ -155,12 +155,13 @@ def test_chute_air_stays_bounded_with_enough_pressure_correctors(tmp_path: Path)
     """The air over a chute's surface, allowed a Courant number of 8 (courantCells
     granular), is dragged by the surface: with the tutorial's four pressure correctors its
     largest Courant number stays near the grains' (median ratio over the steps from 0.5 s
-    below 2.5; measured 1.7), never reaches its bound (largest 5.1) and so sets no step.
+    below 3; measured 2.1), never reaches its bound (largest 3.3) and so sets no step.
     With two, the pressure-velocity coupling of a phase 1560 times lighter than the grains
     does not converge at such Courant numbers and the air runs away with the step: the
-    median ratio exceeds 10 (measured 37; the air's Courant number reached 84 and set 200
-    steps). The ratio of the same step's two Courant numbers is a ratio of velocities over
-    cell sizes, free of the step itself."""
+    median ratio exceeds 6 (measured 11.8), the air's Courant number passes its bound
+    (it reached 2e4) and the air sets more than 20 steps (134 of 964, against 442 steps
+    in all with four correctors). The ratio of the same step's two Courant numbers is a
+    ratio of velocities over cell sizes, free of the step itself."""
     tutorial_correctors = _chute_run(tmp_path, None)
     two_correctors = _chute_run(tmp_path, 2)
     ratios = {}
@@ -168,7 +169,9 @@ def test_chute_air_stays_bounded_with_enough_pressure_correctors(tmp_path: Path)
         flowing = table[table["Time"] >= 0.5]
         assert len(flowing) > 100, len(flowing)
         ratios[name] = float((flowing["ambientCo"] / flowing["grainsCo"]).median())
-    assert ratios["tutorial"] < 2.5, ratios
+    assert ratios["tutorial"] < 3, ratios
     assert tutorial_correctors["ambientCo"].max() < CHUTE_AMBIENT_CO
     assert not (tutorial_correctors["limitedBy"] == "ambient").any()
-    assert ratios["two"] > 10, ratios
+    assert ratios["two"] > 6, ratios
+    assert two_correctors["ambientCo"].max() > CHUTE_AMBIENT_CO
+    assert (two_correctors["limitedBy"] == "ambient").sum() > 20
