@@ -216,6 +216,17 @@ def main(argv: list[str]) -> int:
         + ", ".join(f"{iterations[c]:g} {c}" for c in table.columns) + ".",
         "",
     ]
+    if args.case == "chute" and baseline:
+        lines += [
+            f"The chute tutorial's settings since {BASELINE_COMMIT} (the columns 'at "
+            f"{BASELINE_COMMIT}' run those of then): "
+            "four pressure correctors a step (two then), so a step does twice the pressure "
+            "work for adaptive steps about twice as long; the pressure to 1e-12 (1e-10 then); "
+            "on its box mesh uncorrected Laplacians and surface-normal gradients (corrected "
+            "then: the correctedSnGrad rows). benchmarks/RESULTS.md and doc/validation.md "
+            "(\"Speed\") give the runs.",
+            "",
+        ]
     (rb.RESULTS / f"profile{suffix}.md").write_text("\n".join(lines))
     print("\n".join(lines))
     return 0
