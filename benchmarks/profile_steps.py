@@ -206,7 +206,7 @@ def main(argv: list[str]) -> int:
         report.markdown_table(pd.DataFrame(rows), "{:.2f}"),
         "",
         "Ratio of the totals per step, granularInterFoam to stock interFoam (both with the "
-        "tutorial's linear solvers of the commit): "
+        "tutorial's linear solvers, correctors and schemes of the commit): "
         f"{total[granular] / total[stock]:.3f}"
         + (f" ({total.iloc[1] / total.iloc[3]:.3f} at {BASELINE_COMMIT}); granularInterFoam "
            f"now against itself at {BASELINE_COMMIT}: {total[granular] / total.iloc[1]:.3f}."
@@ -216,15 +216,17 @@ def main(argv: list[str]) -> int:
         + ", ".join(f"{iterations[c]:g} {c}" for c in table.columns) + ".",
         "",
     ]
+    # What the chute tutorial changed since BASELINE_COMMIT (5b08afe): to be rewritten
+    # when the baseline moves
     if args.case == "chute" and baseline:
         lines += [
             f"The chute tutorial's settings since {BASELINE_COMMIT} (the columns 'at "
-            f"{BASELINE_COMMIT}' run those of then): "
-            "four pressure correctors a step (two then), so a step does twice the pressure "
-            "work for adaptive steps about twice as long; the pressure to 1e-12 (1e-10 then); "
-            "on its box mesh uncorrected Laplacians and surface-normal gradients (corrected "
-            "then: the correctedSnGrad rows). benchmarks/RESULTS.md and doc/validation.md "
-            "(\"Speed\") give the runs.",
+            f"{BASELINE_COMMIT}' run those of then): four pressure correctors a step (two "
+            "then), so a step here does twice the pressure work (the PCG row), while in the "
+            "adaptive tutorial run the steps are about twice as long; the pressure to 1e-12 "
+            "(1e-10 then); on its box mesh uncorrected Laplacians and surface-normal "
+            "gradients (corrected then: hence the correctedSnGrad rows, zero now). "
+            "benchmarks/RESULTS.md and doc/validation.md (\"Speed\") give the runs.",
             "",
         ]
     (rb.RESULTS / f"profile{suffix}.md").write_text("\n".join(lines))

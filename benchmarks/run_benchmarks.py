@@ -84,7 +84,7 @@ def _prepare(v: Variant, steps: int, dt: float, tag: str) -> Path:
 #: ESI OpenFOAM's own profiling: the time of the time loop and of every linear solve in it
 PROFILING = "{ active true; cpuInfo false; memInfo false; sysInfo false; }"
 
-#: The tutorials' linear solvers and Courant limit before the speed work (issue 16, from
+#: The tutorials' settings before the speed work (issue 16, from
 #: commit 5b08afe): "-before" variants put them back, so that each table shows the change
 #: side by side. U to an absolute 1e-12 of the momentum residual, p_rgh by conjugate
 #: gradients, every cell held to maxCo, two pressure correctors (the chute now runs four),
@@ -773,9 +773,9 @@ def main(argv: list[str]) -> int:
                "assembly, the rheology, MULES, diagnostics. 'ratio' compares the whole step with the stock interFoam run of "
                "the same settings ('-before' with '-before'), 'ratio of other' the part outside "
                "the linear solvers. Peak RSS of serial runs (GNU time).",
-               "Settings: 'now' the tutorials' (the collapse's p_rgh by GAMG, the chute's by "
-               "PCG to 1e-12 with four pressure correctors and, on its box mesh, uncorrected "
-               "Laplacians and surface-normal gradients; U by PBiCGStab to 1e-6 with "
+               "Settings: 'now' the tutorials' (the collapse's p_rgh by GAMG, the chute's "
+               "p_rgh by PCG to 1e-12 with four pressure correctors, and its Laplacians and "
+               "surface-normal gradients uncorrected (box mesh); U by PBiCGStab to 1e-6 with "
                "momentumResidual velocity: the residual a velocity correction); '-before' "
                "rows those of commit 5b08afe (p_rgh by PCG to 1e-10, two pressure correctors, "
                "U to an absolute 1e-12 of the momentum residual, courantCells all, the "

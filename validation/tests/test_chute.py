@@ -21,7 +21,7 @@ def test_coarse_chute_balances_mass_and_momentum(tutorial) -> None:
     tanθ − Du/Dt/(g cosθ) along the chute's interior (within 0.03).
 
     Measured (40 × 8 × 10, averaged over 3–4 s, 10 s wall): outflow −0.52 %, max
-    |μ_stress − μ_momentum| 0.016 (mean 0.005), the tutorial's 100 × 16 × 16 mesh 0.013;
+    |μ_stress − μ_momentum| 0.016 (mean 0.004), the tutorial's 100 × 16 × 16 mesh 0.011;
     granular volume balance over the run −2e-9; α in [−4e-18, 1 + 1.2e-7] (1.003 in the
     first steps before the outlet's initial value was the inflow velocity; 1 + 1.7e-5 with
     the four pressure correctors' longer steps and the pressure to 1e-10 instead of 1e-12).

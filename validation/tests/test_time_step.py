@@ -160,8 +160,10 @@ def test_chute_air_stays_bounded_with_enough_pressure_correctors(tmp_path: Path)
     does not converge at such Courant numbers and the air runs away with the step: the
     median ratio exceeds 6 (measured 11.8), the air's Courant number passes its bound
     (it reached 2e4) and the air sets more than 20 steps (134 of 964, against 442 steps
-    in all with four correctors). The ratio of the same step's two Courant numbers is a
-    ratio of velocities over cell sizes, free of the step itself."""
+    in all with four correctors; one run each; with the schemes corrected 2.0 and 10.8,
+    the air reaching 394 and setting 91 of 776 steps: the two-corrector run is near a
+    blow-up). The ratio of the same step's two Courant numbers is a ratio of velocities
+    over cell sizes, free of the step itself."""
     tutorial_correctors = _chute_run(tmp_path, None)
     two_correctors = _chute_run(tmp_path, 2)
     ratios = {}
