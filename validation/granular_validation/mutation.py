@@ -456,9 +456,15 @@ MESSAGE_LINES = 6
 
 def names_keyword(message: str, keyword: str) -> bool:
     """Whether ``message`` names ``keyword``: quoted ('k', "k", `k`), as ``$k``,
-    ``keyword k``, ``entry k`` or scoped (``PIMPLE.k``, ``PIMPLE/k``)."""
-    return re.search(r"(?:(?<=['\"`$./])|(?<=keyword )|(?<=entry ))"
-                     + re.escape(keyword) + r"(?![\w])", message) is not None
+    ``keyword k``, ``entry k`` or scoped (``PIMPLE.k``, ``PIMPLE/k``); a camelCase
+    keyword also as a bare word (OpenFOAM's "Reference point pRefPoint (1 2 3) found on
+    0 domains"), which no English word of a message is, where a bare "a" or "d" is."""
+    if re.search(r"(?:(?<=['\"`$./])|(?<=keyword )|(?<=entry ))"
+                 + re.escape(keyword) + r"(?![\w])", message):
+        return True
+    camel_case = re.search(r"[a-z][A-Z]", keyword) is not None
+    return camel_case and re.search(r"(?<![\w])" + re.escape(keyword) + r"(?![\w])",
+                                    message) is not None
 
 
 def _lines(text: str, start: int | None = None, count: int = MESSAGE_LINES) -> str:

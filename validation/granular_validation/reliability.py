@@ -19,9 +19,11 @@ unclear.
 from __future__ import annotations
 
 import importlib
+import math
 import inspect
 import os
 import platform
+import re
 import shutil
 import subprocess
 import sys
@@ -35,6 +37,7 @@ from datetime import datetime
 from pathlib import Path
 from types import ModuleType
 
+import numpy as np
 import pandas as pd
 
 from . import mutation, report
@@ -296,23 +299,73 @@ def run_tests(junit: Path) -> tuple[int, float]:
 TUTORIALS_DIR = VALIDATION_DIR.parent / "tutorials" / "granularInterFoam"
 
 
-def _end_time_reached(case: Path) -> tuple[float, float]:
-    """(latest written time, endTime of caseSettings) of a run case."""
-    from . import foamio
-    from .caseinfo import read_case_settings
+def _solver_cases(case: Path) -> list[Path]:
+    """The folders of a run tutorial in which the solver ran: the case itself, or its
+    sub-cases that hold a solver log (nonlocalHstop's below/ and above/)."""
+    if any(case.glob("log.granularInterFoam*")):
+        return [case]
+    return sorted(log.parent for log in case.glob("*/log.granularInterFoam"))
 
-    end = float(read_case_settings(case)["endTime"])
-    try:
-        latest = float(foamio.latest_time(case))
-    except foamio.FoamOutputError:
-        latest = float("nan")
-    return latest, end
+
+def _end_time(case: Path) -> float:
+    """endTime of case's controlDict as the solver reads it (foamDictionary -expand: the
+    collapse's is its caseSettings' endTime in t* times the time scale, by #eval)."""
+    proc = subprocess.run(["foamDictionary", "-expand", "system/controlDict"], cwd=case,
+                          capture_output=True, text=True)
+    found = re.search(r"^endTime\s+([^;\s]+);", proc.stdout, re.MULTILINE)
+    if proc.returncode != 0 or found is None:
+        raise RuntimeError(f"{case / 'system/controlDict'}: no endTime read by "
+                           f"foamDictionary -expand:\n{proc.stderr[-500:]}")
+    return float(found.group(1))
+
+
+def _end_time_reached(case: Path) -> tuple[float, float, bool]:
+    """(last time step, endTime, reached) of a run tutorial: the last "Time =" of the
+    solver's logs against the endTime of its controlDict, reached as OpenFOAM's time loop
+    decides it (it stops within half a step of endTime); of sub-cases, one that did not
+    reach it, else the one that got least far; NaN when the solver left no log. Fields
+    are written every writeInterval only, so the written times do not tell whether the
+    last step was reached (the silo's endTime is not a multiple of its writeInterval)."""
+    runs = []
+    for folder in _solver_cases(case):
+        times = sorted(float(t) for log in folder.glob("log.granularInterFoam*")
+                       for t in re.findall(r"^Time = (\S+)$", log.read_text(errors="replace"),
+                                           re.MULTILINE))
+        end = _end_time(folder)
+        if not times:
+            runs.append((float("nan"), end, False))
+            continue
+        step = times[-1] - times[-2] if len(times) > 1 else 0.0
+        runs.append((times[-1], end,
+                     times[-1] >= end - 0.5 * step - END_TIME_TOLERANCE * end))
+    if not runs:
+        return float("nan"), float("nan"), False
+    return min(runs, key=lambda run: (run[2], run[0] / run[1] if run[0] == run[0]
+                                      else -math.inf))
+
+
+#: Round-off of the log's printed times against endTime
+END_TIME_TOLERANCE = 1e-9
 
 
 def conservation(case: Path) -> dict[str, float]:
     """Granular volume error over a run (closed domain: the largest |V/V0 - 1|; with open
     patches carrying grains: the volume balance with the fluxes, chute.volume_balance)
-    and the extreme phase fractions of the log."""
+    and the extreme phase fractions of the log; of the sub-cases, the largest error and
+    the extreme phase fractions over all."""
+    folders = _solver_cases(case)
+    if not folders:
+        return {"volume error": float("nan"), "min alpha": float("nan"),
+                "max alpha - 1": float("nan")}
+    each = [_conservation(folder) for folder in folders]
+    errors = [e["volume error"] for e in each]
+    return {"volume error": max(errors, key=lambda e: abs(e) if e == e else -1.0),
+            "min alpha": float(np.nanmin([e["min alpha"] for e in each])),
+            "max alpha - 1": float(np.nanmax([e["max alpha - 1"] for e in each]))}
+
+
+def _conservation(case: Path) -> dict[str, float]:
+    """conservation of one case in which the solver ran."""
     from . import chute, foamio
 
     out = {"volume error": float("nan"), "min alpha": float("nan"),
@@ -349,11 +402,11 @@ def run_tutorials(scratch: Path) -> pd.DataFrame:
         start = time.monotonic()
         proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
         wall = time.monotonic() - start
-        latest, end = _end_time_reached(case)
+        last, end, reached = _end_time_reached(case)
         lines = [line for line in (proc.stdout + proc.stderr).splitlines() if line.strip()]
         rows.append({"tutorial": tutorial.name, "Allrun exit status": proc.returncode,
-                     "endTime [s]": end, "latest time written [s]": latest,
-                     "reached endTime": proc.returncode == 0 and abs(latest - end) < 1e-6 * end,
+                     "endTime [s]": end, "last time step [s]": last,
+                     "reached endTime": proc.returncode == 0 and reached,
                      "wall time [s]": wall, **conservation(case),
                      "last line": lines[-1][:160] if lines else ""})
     return pd.DataFrame(rows)
@@ -450,7 +503,12 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
         tables.append((f"Every tutorial's Allrun on its defaults: {n_ok} of {len(tutorials)} "
                        "reached their endTime", tutorials))
         notes.append("Tutorials: each `./Allrun` runs in a scratch copy of the tutorial "
-                     "(mesh, run, its validation); the last line is its summary. Volume "
+                     "(mesh, run, its validation); the last line is its summary. endTime: "
+                     "the controlDict's as the solver reads it (the collapse's in seconds, "
+                     "its caseSettings giving t*), against the last time step of the "
+                     "solver's log; with sub-cases (nonlocalHstop's two layers) the one "
+                     "furthest from its endTime, the largest volume error and the extreme "
+                     "alpha over both. Volume "
                      "error: the largest |V/V0 − 1| of the granular volume over the run, or, "
                      "where grains flow in and out (the chute), V_end − V_first + ∫ outflow "
                      "dt relative to V_first. Min/max alpha: over every MULES solution "

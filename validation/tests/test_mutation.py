@@ -151,6 +151,9 @@ def _keyword(output: str) -> str:
     ("file: system/fvSolution.solvers.alpha.grains.*.cAlpha at line 3", "cAlpha", True),
     ("Bad entry 'nu' in dictionary", "nuAir", False),
     ("Bad entry 'nuAir'", "nu", False),
+    ("Reference point pRefPoint (1 2 3) found on 0 domains", "pRefPoint", True),
+    ("Reference point pRefPointX found", "pRefPoint", False),   # a whole word only
+    ("a d of 1 mm", "d", False),                 # not camelCase: a bare word is not enough
 ])
 def test_names_keyword(message: str, keyword: str, named: bool) -> None:
     assert mutation.names_keyword(message, keyword) is named

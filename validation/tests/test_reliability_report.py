@@ -134,11 +134,11 @@ def test_main_fails_when_a_tutorial_stops_early(tmp_path: Path,
     def fake_tutorials(scratch: Path) -> pd.DataFrame:
         return pd.DataFrame([
             {"tutorial": "good", "Allrun exit status": 0, "endTime [s]": 8.0,
-             "latest time written [s]": 8.0, "reached endTime": True, "wall time [s]": 1.0,
+             "last time step [s]": 8.0, "reached endTime": True, "wall time [s]": 1.0,
              "volume error": 2.2e-9, "min alpha": -4e-18, "max alpha - 1": 1.2e-6,
              "last line": "ok"},
             {"tutorial": "stopped", "Allrun exit status": 1, "endTime [s]": 5.0,
-             "latest time written [s]": 2.5, "reached endTime": False, "wall time [s]": 3.0,
+             "last time step [s]": 2.5, "reached endTime": False, "wall time [s]": 3.0,
              "last line": "granularInterFoam failed"}])
 
     monkeypatch.setattr(reliability, "run_tests", fake_run)
@@ -214,3 +214,31 @@ def test_commit_without_git(monkeypatch: pytest.MonkeyPatch) -> None:
     """A machine without git (a fresh Debian) still gets a report: the commit is unknown."""
     monkeypatch.setattr(reliability.shutil, "which", lambda name: None)
     assert reliability.git_commit() == "unknown (git not installed)"
+
+
+def _solver_run(folder: Path, end_time: str, times: list[float]) -> None:
+    """A folder with a controlDict of end_time and a solver log of those steps."""
+    (folder / "system").mkdir(parents=True)
+    (folder / "system" / "controlDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\n"
+        f"application granularInterFoam;\nendTime {end_time};\n")
+    (folder / "log.granularInterFoam").write_text(
+        "".join(f"deltaT = 0.00047\nTime = {t:.10g}\n\nExecutionTime = 1 s\n" for t in times))
+
+
+@pytest.mark.needs_build
+def test_end_time_reached_as_openfoam_stops(tmp_path: Path) -> None:
+    """The time loop stops within half a step of endTime, here the silo's 0.45 s that its
+    writeInterval of 0.1 s does not divide: reached, though 0.4 s is the last time
+    written; a run that stopped two steps short is not. endTime as the solver reads it
+    (an #eval, as the collapse's t* times its time scale). Of two sub-cases (nonlocalHstop)
+    the one that fell short is reported."""
+    _solver_run(tmp_path / "silo", "0.45", [0.44898, 0.44945, 0.44992479])
+    assert reliability._end_time_reached(tmp_path / "silo") == (0.44992479, 0.45, True)
+    _solver_run(tmp_path / "short", "0.45", [0.44851, 0.44898])
+    assert reliability._end_time_reached(tmp_path / "short")[2] is False
+    _solver_run(tmp_path / "collapse", "#eval{ 6*0.26252 }", [1.57, 1.57512])
+    assert reliability._end_time_reached(tmp_path / "collapse") == (1.57512, 1.57512, True)
+    _solver_run(tmp_path / "layers" / "above", "1.5", [1.499, 1.5])
+    _solver_run(tmp_path / "layers" / "below", "1.5", [0.7, 0.8])
+    assert reliability._end_time_reached(tmp_path / "layers") == (0.8, 1.5, False)
