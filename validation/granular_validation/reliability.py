@@ -19,8 +19,8 @@ unclear.
 from __future__ import annotations
 
 import importlib
-import math
 import inspect
+import math
 import os
 import platform
 import re
