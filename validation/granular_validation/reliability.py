@@ -299,12 +299,19 @@ def run_tests(junit: Path) -> tuple[int, float]:
 TUTORIALS_DIR = VALIDATION_DIR.parent / "tutorials" / "granularInterFoam"
 
 
+#: The solver's logs of a case (runApplication's, and those of its restarts)
+SOLVER_LOGS = "log.granularInterFoam*"
+
+#: Round-off of the log's printed times against endTime
+END_TIME_TOLERANCE = 1e-9
+
+
 def _solver_cases(case: Path) -> list[Path]:
     """The folders of a run tutorial in which the solver ran: the case itself, or its
     sub-cases that hold a solver log (nonlocalHstop's below/ and above/)."""
-    if any(case.glob("log.granularInterFoam*")):
+    if any(case.glob(SOLVER_LOGS)):
         return [case]
-    return sorted(log.parent for log in case.glob("*/log.granularInterFoam"))
+    return sorted({log.parent for log in case.glob(f"*/{SOLVER_LOGS}")})
 
 
 def _end_time(case: Path) -> float:
@@ -328,7 +335,7 @@ def _end_time_reached(case: Path) -> tuple[float, float, bool]:
     last step was reached (the silo's endTime is not a multiple of its writeInterval)."""
     runs = []
     for folder in _solver_cases(case):
-        times = sorted(float(t) for log in folder.glob("log.granularInterFoam*")
+        times = sorted(float(t) for log in folder.glob(SOLVER_LOGS)
                        for t in re.findall(r"^Time = (\S+)$", log.read_text(errors="replace"),
                                            re.MULTILINE))
         end = _end_time(folder)
@@ -342,10 +349,6 @@ def _end_time_reached(case: Path) -> tuple[float, float, bool]:
         return float("nan"), float("nan"), False
     return min(runs, key=lambda run: (run[2], run[0] / run[1] if run[0] == run[0]
                                       else -math.inf))
-
-
-#: Round-off of the log's printed times against endTime
-END_TIME_TOLERANCE = 1e-9
 
 
 def conservation(case: Path) -> dict[str, float]:
@@ -382,7 +385,7 @@ def _conservation(case: Path) -> dict[str, float]:
             else float(abs(volume / volume[0] - 1).max())
     except foamio.FoamOutputError:
         pass
-    logs = sorted(case.glob("log.granularInterFoam*"))
+    logs = sorted(case.glob(SOLVER_LOGS))
     try:
         low, high = foamio.alpha_extremes("".join(p.read_text(errors="replace") for p in logs))
         out["min alpha"], out["max alpha - 1"] = low, high - 1
