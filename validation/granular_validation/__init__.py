@@ -16,6 +16,7 @@ Modules (import them explicitly; ``plots`` pulls in matplotlib):
 * :mod:`granular_validation.case_schema` -- what each tutorial's ``caseSettings`` may hold
   (kinds, ranges, checks between entries);
 * :mod:`granular_validation.mutation` -- the seeded mutation test of the tutorials' inputs;
+* :mod:`granular_validation.faults` -- the seeded fault injection of runs and restarts;
 * :mod:`granular_validation.render` -- headless pictures and animations of a case (pyvista);
 * :mod:`granular_validation.study` -- PyFoam runs of tutorial variants on both cores;
 * :mod:`granular_validation.inclined_plane`, :mod:`~granular_validation.convergence`,

@@ -48,7 +48,8 @@ if TYPE_CHECKING:
 
 __all__ = [
     "FoamOutputError", "time_dirs", "latest_time", "read_sets", "read_all_sets",
-    "read_dat", "read_cell_counts", "restart_file", "read_time_series", "read_internal_field", "read_patch_field",
+    "read_dat", "read_cell_counts", "restart_file", "restart_files", "join_restarts",
+    "read_time_series", "solver_logs", "read_internal_field", "read_patch_field",
     "alpha_extremes",
 ]
 
@@ -140,15 +141,21 @@ def _check_finite(frame: pd.DataFrame, path: Path) -> pd.DataFrame:
     return frame
 
 
-def _data_lines(path: Path) -> list[tuple[int, str]]:
-    """Non-blank lines of a text file with their 1-based numbers; raises when empty."""
+def _data_lines(path: Path, partial_end: bool = False) -> list[tuple[int, str]]:
+    """Non-blank lines of a text file with their 1-based numbers; raises when empty.
+
+    ``partial_end``: a last line without its newline (a run killed while it wrote it) is
+    left out."""
     if not path.is_file():
         raise FoamOutputError(f"file not found: {path}")
     text = path.read_text()
-    lines = [(k + 1, line.strip()) for k, line in enumerate(text.splitlines()) if line.strip()]
-    if not lines:
+    lines = text.splitlines()
+    if partial_end and lines and not text.endswith("\n"):
+        lines = lines[:-1]
+    numbered = [(k + 1, line.strip()) for k, line in enumerate(lines) if line.strip()]
+    if not numbered:
         raise FoamOutputError(f"empty file: {path}")
-    return lines
+    return numbered
 
 
 # --------------------------------------------------------------------------------------
@@ -403,7 +410,7 @@ def _dat_header(comment: str) -> list[str]:
     return [n.strip() for n in names if n.strip()]
 
 
-def read_dat(path: PathLike, allow_empty: bool = False) -> pd.DataFrame:
+def read_dat(path: PathLike, allow_empty: bool = False, partial_end: bool = False) -> pd.DataFrame:
     """Read a function-object ``.dat`` file, e.g. ``postProcessing/<name>/0/volFieldValue.dat``.
 
     Lines starting with ``#`` are comments; the last comment line before the data holds
@@ -411,10 +418,11 @@ def read_dat(path: PathLike, allow_empty: bool = False) -> pd.DataFrame:
     fills the columns ``name_0, name_1, name_2`` (unless the header already lists each
     component).  Columns whose first value is not a number (e.g. a field name) are kept
     as strings.  Raises :class:`FoamOutputError` on a missing, empty (unless
-    ``allow_empty``), truncated or NaN-holding file.
+    ``allow_empty``), truncated or NaN-holding file; ``partial_end``: a last line cut short
+    (no newline: the run was killed while it wrote it) is left out instead.
     """
     path = Path(path)
-    lines = _data_lines(path)
+    lines = _data_lines(path, partial_end)
     header: list[str] | None = None
     rows: list[list[str | list[str]]] = []
     linenos: list[int] = []
@@ -476,8 +484,9 @@ def restart_file(folder: PathLike, file_name: str) -> Path | None:
     """The function-object file ``file_name`` of one start-time folder, None if absent.
 
     A run that restarts from a time whose folder already holds the file (an earlier run
-    from the same time) gets ``<stem>_<time><suffix>`` from OpenFOAM's writeFile: that
-    newer file is the one taken.
+    from the same time, killed before its next write) gets ``<stem>_<time><suffix>``
+    from OpenFOAM's writeFile (and the solver's own series, seriesFile): that newer file
+    is the one taken.
     """
     folder = Path(folder)
     plain = folder / file_name
@@ -488,25 +497,24 @@ def restart_file(folder: PathLike, file_name: str) -> Path | None:
     return plain if plain.is_file() else None
 
 
-def read_time_series(case: PathLike, function_object: str, file_name: str) -> pd.DataFrame:
-    """Concatenate ``postProcessing/<function_object>/<startTime>/<file_name>`` over restarts.
+def restart_files(base: PathLike, file_name: str) -> list[Path]:
+    """The files ``file_name`` of every start-time folder of ``base`` (a
+    ``postProcessing/<name>`` folder), in increasing start time (:func:`restart_file`)."""
+    base = Path(base)
+    return [p for p in (restart_file(base / t, file_name) for t in time_dirs(base))
+            if p is not None]
 
-    Files are taken in increasing start time (in a folder, the newer file of a second
-    start from the same time: :func:`restart_file`); where a later run overlaps an earlier
-    one, the earlier rows at or after the later file's first time are dropped (the later
-    run wins).  The time column is the first column.  Raises :class:`FoamOutputError` if
-    no file exists, the columns differ between restarts, or times decrease.
-    """
-    base = _post_processing_dir(case, function_object)
-    paths = [p for p in (restart_file(base / t, file_name) for t in time_dirs(base))
-             if p is not None]
-    if not paths:
-        raise FoamOutputError(f"no {file_name} in any time folder of {base}")
-    # a restart that wrote only its header (crash at start-up) contributes nothing
-    read = [(p, read_dat(p, allow_empty=True)) for p in paths]
-    read = [(p, f) for p, f in read if not f.empty]
+
+def join_restarts(frames: Sequence[tuple[Path, pd.DataFrame]]) -> pd.DataFrame:
+    """One series from the series of successive runs (increasing start times), each the
+    path it came from and its frame (time first): where a later run overlaps an earlier
+    one, the earlier rows at or after the later run's first time are dropped (the later
+    run replaces them, as a restart does). Runs without rows (a crash at start-up)
+    contribute nothing. Raises :class:`FoamOutputError` if no run has rows, the columns
+    differ between runs, or times decrease."""
+    read = [(p, f) for p, f in frames if not f.empty]
     if not read:
-        raise FoamOutputError(f"no data rows in {[str(p) for p in paths]}")
+        raise FoamOutputError(f"no data rows in {[str(p) for p, _ in frames]}")
     first_path, result = read[0]
     columns = list(result.columns)
     time = columns[0]
@@ -517,9 +525,44 @@ def read_time_series(case: PathLike, function_object: str, file_name: str) -> pd
         start = frame[time].iloc[0]
         result = pd.concat([result[result[time] < start], frame], ignore_index=True)
     if (np.diff(result[time].to_numpy(dtype=float)) < 0).any():
-        raise FoamOutputError(f"times decrease in {[str(p) for p in paths]}")
+        raise FoamOutputError(f"times decrease in {[str(p) for p, _ in read]}")
     return result.reset_index(drop=True)
 
+
+def read_time_series(case: PathLike, function_object: str, file_name: str) -> pd.DataFrame:
+    """Concatenate ``postProcessing/<function_object>/<startTime>/<file_name>`` over restarts.
+
+    Files are taken in increasing start time (in a folder, the newer file of a second
+    start from the same time: :func:`restart_file`) and joined by :func:`join_restarts`
+    (a later run replaces the earlier rows from its first time on). A last line without
+    its newline is a row being written (a run killed while it wrote it, or one still
+    running): it is left out. The time column is the first column.  Raises
+    :class:`FoamOutputError` if no file exists, the columns differ between restarts, or
+    times decrease.
+    """
+    base = _post_processing_dir(case, function_object)
+    paths = restart_files(base, file_name)
+    if not paths:
+        raise FoamOutputError(f"no {file_name} in any time folder of {base}")
+    return join_restarts([(p, read_dat(p, allow_empty=True, partial_end=True)) for p in paths])
+
+
+def solver_logs(case: PathLike, application: str = "granularInterFoam") -> list[Path]:
+    """The logs of ``application``'s runs in ``case``, in the order they ran.
+
+    The tutorials' runApplication keeps the log of an earlier run as
+    ``log.<application>.<n>`` (``log.<application>.<n>.failed`` for a failed one), n = 1,
+    2, ...; the latest run's is ``log.<application>`` (``log.<application>.failed`` if it
+    failed)."""
+    case = Path(case)
+    name = f"log.{application}"
+    numbered = []
+    for path in case.glob(f"{name}.*"):
+        found = re.fullmatch(re.escape(name) + r"\.(\d+)(\.failed)?", path.name)
+        if found:
+            numbered.append((int(found.group(1)), path))
+    latest = [p for p in (case / name, case / f"{name}.failed") if p.is_file()]
+    return [p for _, p in sorted(numbered)] + sorted(latest, key=lambda p: p.stat().st_mtime)
 
 
 def _field_file(path: PathLike) -> tuple[Path, "FoamFieldFile"]:

@@ -183,23 +183,28 @@ def settings_with_depth(case: Path) -> dict[str, float | str]:
 
 
 def surface_history(case: Path) -> tuple[np.ndarray, np.ndarray]:
-    """Time and along-slope velocity of the top granular cell (the surfaceVelocity probe)."""
+    """Time and along-slope velocity of the top granular cell (the surfaceVelocity probe),
+    its restarts joined as every series is (foamio.join_restarts)."""
     base = case / "postProcessing" / "surfaceVelocity"
-    rows: dict[float, float] = {}
-    for start in sorted(foamio.time_dirs(base), key=float):
-        path = foamio.restart_file(base / start, "U")
-        if path is None:
-            continue
-        for line in path.read_text().splitlines():
+    paths = foamio.restart_files(base, "U")
+    frames = []
+    for path in paths:
+        times, speeds = [], []
+        text = path.read_text()
+        lines = text.splitlines()
+        if not text.endswith("\n"):
+            lines = lines[:-1]      # a row being written (or cut by a killed run)
+        for line in lines:
             if not line.strip() or line.lstrip().startswith("#"):
                 continue
             time_, vector = line.split("(", 1)
-            # a restart overwrites the rows from its start on
-            rows[float(time_)] = float(vector.split()[0])
-    if not rows:
+            times.append(float(time_))
+            speeds.append(float(vector.split()[0]))
+        frames.append((path, pd.DataFrame({"Time": times, "u": speeds})))
+    if not frames or all(f.empty for _, f in frames):
         raise foamio.FoamOutputError(f"{base}: no surface-velocity samples")
-    t = np.array(sorted(rows))
-    return t, np.array([rows[k] for k in t])
+    joined = foamio.join_restarts(frames)
+    return joined["Time"].to_numpy(), joined["u"].to_numpy()
 
 
 def classify(t: np.ndarray, u: np.ndarray, u_creep: float, chunk: float,

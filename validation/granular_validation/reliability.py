@@ -11,9 +11,12 @@ copy: whether it reached its endTime, its wall time and the last line it printed
 Then (unless ``--no-mutations``) the seeded mutation test of the tutorials
 (:mod:`granular_validation.mutation`, ``--mutations N`` runs, default 300, ``--seed S``):
 its counts (refused, ran, crashed, unclear) per tutorial and per file, and every crashed
-or unclear run with its message. The report is written even when a test fails; the exit
-status is then 1, as it is when a tutorial stops early or a mutation run crashes or is
-unclear.
+or unclear run with its message. Then (unless ``--no-faults``) the seeded fault injection
+of restarts (:mod:`granular_validation.faults`, ``--kills N`` kills that land, default
+120, ``--fault-seed S``): kills tried, landed, resumed, trials identical to the
+uninterrupted run, per configuration and per kind, and every failure with its seed. The
+report is written even when a test fails; the exit status is then 1, as it is when a
+tutorial stops early, a mutation run crashes or is unclear, or a resume fails.
 """
 
 from __future__ import annotations
@@ -40,7 +43,7 @@ from types import ModuleType
 import numpy as np
 import pandas as pd
 
-from . import mutation, report
+from . import faults, mutation, report
 
 VALIDATION_DIR = Path(__file__).resolve().parents[1]
 TESTS_DIR = VALIDATION_DIR / "tests"
@@ -56,6 +59,7 @@ TESTS = (
     "tests/test_stress_cases.py",
     "tests/test_chute.py::test_chute_restart_continues_run_and_averages",
     "tests/test_chute.py::test_coarse_chute_balances_mass_and_momentum",
+    "tests/test_faults.py",
 )
 
 #: Command that regenerates the report, from the repository root
@@ -418,6 +422,15 @@ def run_tutorials(scratch: Path) -> pd.DataFrame:
 #: Runs of the seeded mutation test in the report (at least 300: issue 18)
 MUTATION_RUNS = 300
 
+#: Kills that land in the report's seeded fault injection (at least 100: issue 27)
+FAULT_KILLS = 120
+
+
+def run_faults(kills: int, seed: int) -> faults.Campaign:
+    """The seeded fault injection of every configuration (progress on stderr)."""
+    return faults.run_campaign(list(faults.CONFIGS.values()), kills, seed,
+                               progress=lambda line: print(line, file=sys.stderr, flush=True))
+
 
 def run_mutations(runs: int, seed: int) -> mutation.Batch:
     """The seeded mutation test of every tutorial, two runs at a time (progress on stderr)."""
@@ -464,9 +477,11 @@ def mutation_tables(batch: mutation.Batch) -> tuple[list[tuple[str, pd.DataFrame
 def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, str],
                  wall_time: float, returncode: int,
                  tutorials: pd.DataFrame | None = None,
-                 mutations: mutation.Batch | None = None) -> Path:
-    """Write the reliability report of ``results`` (and of the tutorials' runs and the
-    mutation batch, if given) to ``path``; returns the path."""
+                 mutations: mutation.Batch | None = None,
+                 campaign: faults.Campaign | None = None) -> Path:
+    """Write the reliability report of ``results`` (and of the tutorials' runs, the
+    mutation batch and the fault-injection campaign, if given) to ``path``; returns the
+    path."""
     bad = bad_input_table(results)
     n_failed = sum(r.failed for r in results)
     run = {**machine,
@@ -477,7 +492,8 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
            "sum of the test durations [s]": f"{sum(r.duration for r in results):.1f}"}
     n_rejected = int((bad["result"] == "pass").sum())
     notes = [f"Regenerate with `{COMMAND}` from the repository root (options "
-             "`--no-tutorials`, `--no-mutations`, `--mutations N`, `--seed S`; optional "
+             "`--no-tutorials`, `--no-mutations`, `--mutations N`, `--seed S`, "
+             "`--no-faults`, `--kills N`, `--fault-seed S`; optional "
              "argument: the output file, default `validation/RELIABILITY.md`). It runs "
              f"`python -m pytest -q -p no:cacheprovider --junitxml=<tmp> {' '.join(TESTS)}` "
              "in `validation/` and reads the junit XML; it writes the report even when a "
@@ -520,6 +536,10 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
         more_tables, more_notes = mutation_tables(mutations)
         tables += more_tables
         notes += more_notes
+    if campaign is not None:
+        more_tables, more_notes = faults.campaign_tables(campaign)
+        tables += more_tables
+        notes += more_notes
     return report.write_markdown_report(
         path, "granularInterFoam: reliability", tables=tables,
         notes=notes, float_format="{:.2f}")
@@ -537,6 +557,12 @@ def main(argv: list[str]) -> int:
                         help=f"runs of the mutation test (default {MUTATION_RUNS})")
     parser.add_argument("--seed", type=int, default=mutation.DEFAULT_SEED,
                         help=f"seed of the mutation test (default {mutation.DEFAULT_SEED})")
+    parser.add_argument("--no-faults", action="store_true",
+                        help="do not run the seeded fault injection of restarts")
+    parser.add_argument("--kills", type=int, default=FAULT_KILLS, metavar="N",
+                        help=f"kills that land in the fault injection (default {FAULT_KILLS})")
+    parser.add_argument("--fault-seed", type=int, default=faults.DEFAULT_SEED,
+                        help=f"seed of the fault injection (default {faults.DEFAULT_SEED})")
     args = parser.parse_args(argv)
     out: Path = args.out
     machine = machine_info()
@@ -550,8 +576,14 @@ def main(argv: list[str]) -> int:
         results = parse_junit(junit.read_text())
         tutorials = None if args.no_tutorials else run_tutorials(Path(tmp))
     batch = None if args.no_mutations else run_mutations(args.mutations, args.seed)
-    write_report(out, results, machine, wall_time, returncode, tutorials, batch)
+    campaign = None if args.no_faults else run_faults(args.kills, args.fault_seed)
+    write_report(out, results, machine, wall_time, returncode, tutorials, batch, campaign)
     status = 0
+    if campaign is not None:
+        print(f"{out}: restarts {campaign.counts()}")
+        if not campaign.ok():
+            print(f"{out}: a resume failed or a trial differs", file=sys.stderr)
+            status = 1
     if tutorials is not None and not tutorials["reached endTime"].all():
         print(f"{out}: a tutorial did not reach its endTime", file=sys.stderr)
         status = 1

@@ -35,8 +35,8 @@ PROGRESS = re.compile(r"^Progress: t = (\S+) of (\S+) s \((\S+) %\), wall (\S+) 
 DAT_COLUMNS = ("time", "volume", "kineticEnergy", "maxMagU", "yieldedFraction", "capFraction",
                "pMinFraction", "maxI", "deltaT")
 
-#: The log and the .dat file print the diagnostics with 12 significant digits (the tutorial's
-#: writePrecision 12, the file's precision 12): equal to those digits
+#: The .dat file prints the diagnostics with 12 significant digits (the log with the
+#: tutorial's writePrecision, 17): equal to those digits
 DIGITS_TOL = 1e-11
 
 #: The log's time names have timePrecision 8 digits

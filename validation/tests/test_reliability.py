@@ -33,8 +33,10 @@ def _relative_difference(a: np.ndarray, b: np.ndarray) -> float:
 
 @TUTORIALS
 def test_restart_from_latest_time(tutorial, name: str) -> None:
-    """Stopped at 3 s and restarted (startFrom latestTime) to 6 s: U within 1e-8 (measured
-    3e-10 on the inclined plane, 2.6e-11 on the heap flow)."""
+    """Stopped at 3 s and restarted (startFrom latestTime) to 6 s: U within 1e-8 and U,
+    p_rgh, alpha and phi of 6 s the uninterrupted run's to the bit (the tutorials write 17
+    digits and a restart takes the steps of the run it resumes; with 12 digits U had
+    differed by 3e-10 on the inclined plane, 2.6e-11 on the heap flow)."""
     full = tutorial(name, **SETTINGS[name])
     full = full.rename(full.parent / "uninterrupted")
     run(["granularInterFoam"], cwd=full)
@@ -49,6 +51,8 @@ def test_restart_from_latest_time(tutorial, name: str) -> None:
     assert first_step and float(first_step.group(1)) > 3.0
 
     assert _relative_difference(_velocity(full, "6"), _velocity(parts, "6")) < 1e-8
+    for field in ("U", "p_rgh", "alpha.grains", "phi"):
+        assert (full / "6" / field).read_bytes() == (parts / "6" / field).read_bytes(), field
 
 
 @TUTORIALS

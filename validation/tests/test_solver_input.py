@@ -65,6 +65,7 @@ STANDARD_ENTRIES = [
     ("system/controlDict", "maxDeltaT", "1e-300", "maxDeltaT"),
     ("system/controlDict", "writePrecision", "0", "writePrecision"),
     ("system/controlDict", "libs", "-1", "libs"),
+    ("system/controlDict", "purgeWrite", "1", "purgeWrite"),
     ("system/fvSolution", "cAlpha", "1e300", "cAlpha"),
     ("system/fvSolution", "nLimiterIter", "0", "nLimiterIter"),
     ("system/fvSolution", "tolerance", "-1e-6", "tolerance"),

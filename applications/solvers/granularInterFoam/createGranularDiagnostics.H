@@ -1,16 +1,12 @@
 // Time history of the granular phase: postProcessing/granularDiagnostics/
 // <startTime>/granularDiagnostics.dat, one line per time step (master only)
-autoPtr<OFstream> granularDiagnosticsFile;
+autoPtr<OFstream> granularDiagnosticsFile
+(
+    seriesFile::New(runTime, "granularDiagnostics", "granularDiagnostics.dat")
+);
 
 if (Pstream::master())
 {
-    const fileName dir
-    (
-        runTime.rootPath()/runTime.globalCaseName()
-       /"postProcessing"/"granularDiagnostics"/runTime.timeName()
-    );
-    mkDir(dir);
-    granularDiagnosticsFile.reset(new OFstream(dir/"granularDiagnostics.dat"));
     granularDiagnosticsFile().precision(12);
     granularDiagnosticsFile()
         << "# Granular phase " << alpha1.name()
@@ -50,12 +46,8 @@ autoPtr<OFstream> patchFluxesFile;
 
 if (Pstream::master() && openPatches.size())
 {
-    const fileName dir
-    (
-        runTime.rootPath()/runTime.globalCaseName()
-       /"postProcessing"/"granularDiagnostics"/runTime.timeName()
-    );
-    patchFluxesFile.reset(new OFstream(dir/"patchFluxes.dat"));
+    patchFluxesFile =
+        seriesFile::New(runTime, "granularDiagnostics", "patchFluxes.dat");
     patchFluxesFile().precision(12);
     patchFluxesFile()
         << "# Granular volume flux [m3/s] of " << alpha1.name()

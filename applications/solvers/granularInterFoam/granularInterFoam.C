@@ -148,6 +148,9 @@ Usage
 #include "runProgress.H"
 #include "fluxReconstruction.H"
 #include "granularCourant.H"
+#include "restartTimes.H"
+#include "writeGuard.H"
+#include "seriesFile.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -169,9 +172,19 @@ int main(int argc, char *argv[])
     // the case files: with the collated and masterUncollated file handlers
     // an #include is read by the master for all of them, which a check on
     // the master alone waited for without end.
-    granularInputChecks::checkCase(args.rootPath()/args.globalCaseName());
+    const wordList startFields
+    (
+        granularInputChecks::checkCase(args.rootPath()/args.globalCaseName())
+    );
+
+    // A restart takes the latest complete time, before Time reads its
+    // uniform/time: a run killed while it wrote leaves an incomplete one
+    restartTimes::prepare(args, startFields);
 
     #include "createTime.H"
+
+    writeGuard writes(runTime);
+
     #include "createMesh.H"
     #include "createPimpleControl.H"
     #include "createTimeControls.H"
@@ -202,6 +215,9 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
+        // The last write is complete once the function objects wrote theirs
+        writes.record();
+
         #include "readTimeControls.H"
 
         // The rheology's own bound (the nonlocal fluidity's t0; none for
@@ -241,12 +257,14 @@ int main(int argc, char *argv[])
 
         #include "granularDiagnostics.H"
 
-        runTime.write();
+        writes.write();
 
         runTime.printExecutionTime(Info);
 
         progress.update();
     }
+
+    writes.record();
 
     Info<< "End\n" << endl;
 

@@ -11,6 +11,7 @@ License
 #include "fvcSurfaceIntegrate.H"
 #include "Tuple2.H"
 #include "OSspecific.H"
+#include "seriesFile.H"
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
@@ -59,14 +60,7 @@ Foam::granularCourant::granularCourant
 {
     if (Pstream::master())
     {
-        const Time& runTime = mesh_.time();
-        const fileName dir
-        (
-            runTime.rootPath()/runTime.globalCaseName()
-           /"postProcessing"/"granularDiagnostics"/runTime.timeName()
-        );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"courant.dat"));
+        file_ = seriesFile::New(mesh_.time(), "granularDiagnostics", "courant.dat");
         file_().precision(12);
         file_()
             << "# Courant numbers 0.5 dt sum|phi|/V of the step (dt the step"
@@ -227,7 +221,7 @@ void Foam::granularCourant::setDeltaT
             min(min(maxDeltaTFact, 1.0 + 0.1*maxDeltaTFact), 1.2);
 
         requested = min(deltaTFact*deltaT0, maxDeltaT);
-        runTime.setDeltaT(requested);
+        steps_.set(runTime, requested);
 
         // What set the step: maxDeltaT, the damped rise (at most 1.2 times
         // the last step, from rest too), or the cells of the smallest factor

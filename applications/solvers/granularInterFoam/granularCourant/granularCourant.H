@@ -48,7 +48,9 @@ Description
 
     The step follows interFoam's rule (setDeltaT.H): the factor
     min(limit/Co) over the limits, a rise damped to 1 + 0.1 factor and at
-    most 1.2, a fall at once, then maxDeltaT.
+    most 1.2, a fall at once, then maxDeltaT; then adjusted to reach the
+    write times (writeTimeStep: OpenFOAM's rule, counted so that a restart
+    takes the steps of the run it resumes).
 
     What it leaves out: the viscous (diffusion) number nu dt/dx^2 of the
     granular phase, which the implicit viscous stress does not need (see the
@@ -86,6 +88,7 @@ SourceFiles
 #include "FixedList.H"
 #include "OFstream.H"
 #include "autoPtr.H"
+#include "writeTimeStep.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -157,6 +160,9 @@ private:
 
         //- courant.dat (master only)
         autoPtr<OFstream> file_;
+
+        //- The step adjusted to the write and output times
+        writeTimeStep steps_;
 
 
 public:

@@ -549,11 +549,23 @@ void Foam::granularInputChecks::checkControlDict(const dictionary& dict)
         dict, "timePrecision", "significant digits of the time names",
         1, 30, 6
     );
-    getLabelOrDefault
+    const label purgeWrite = getLabelOrDefault
     (
         dict, "purgeWrite", "number of time folders kept (0: all)",
         0, 1000000, 0
     );
+    if (purgeWrite == 1)
+    {
+        // OpenFOAM removes the older time as soon as it has written the new
+        // one, before the new one is complete on disk (restartTimes)
+        granularInput::fail
+        (
+            dict, "purgeWrite",
+            "keyword 'purgeWrite' 1 keeps no complete time while the next one"
+            " is written: a run killed then resumes from its start; use 0"
+            " (keep every time) or 2 to 1000000"
+        );
+    }
     getSwitchOrDefault
     (
         dict, "adjustTimeStep", "time step from the Courant limits", false
@@ -907,7 +919,7 @@ void Foam::granularInputChecks::checkGravity(const dictionary& gDict)
 }
 
 
-void Foam::granularInputChecks::checkCase(const fileName& caseDir)
+Foam::wordList Foam::granularInputChecks::checkCase(const fileName& caseDir)
 {
     checkControlDict(readCaseFile(caseDir, "system/controlDict"));
 
@@ -917,11 +929,12 @@ void Foam::granularInputChecks::checkCase(const fileName& caseDir)
     );
     const word alphaName(checkTransportProperties(transportProperties));
 
+    const wordList solved(rheologyFields(transportProperties));
     checkFvSolution
     (
         readCaseFile(caseDir, "system/fvSolution"),
         alphaName,
-        rheologyFields(transportProperties)
+        solved
     );
 
     checkGravity(readCaseFile(caseDir, "constant/g"));
@@ -931,6 +944,10 @@ void Foam::granularInputChecks::checkCase(const fileName& caseDir)
         readCaseFile(caseDir, "constant/granularProperties")
     );
     const granularControls controls(granularProperties);
+
+    wordList fields({alphaName, "U", "p_rgh"});
+    fields.append(solved);
+    return fields;
 }
 
 

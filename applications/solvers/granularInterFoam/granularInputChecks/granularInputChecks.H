@@ -26,7 +26,8 @@ Description
       maxAlphaCo (0, 2]; endTime (0, 1e6] s; writeInterval (0, 1e6] s, or
       [1, 1e6] steps with writeControl timeStep; writePrecision,
       timePrecision integers [1, 30]; adjustTimeStep, runTimeModifiable
-      switches; purgeWrite an integer [0, 1e6]; libs a list of library
+      switches; purgeWrite an integer, 0 or [2, 1e6] (1 would leave no complete
+      time while the next is written, see restartTimes); libs a list of library
       names; the word options startFrom, stopAt, writeControl, timeFormat,
       writeFormat and writeCompression (OpenFOAM falls back to a default on
       some unknown words with only a warning); of every function object its
@@ -81,7 +82,10 @@ Description
 
 Usage
     \verbatim
-    granularInputChecks::checkCase(args.rootPath()/args.globalCaseName());
+    const wordList fields
+    (
+        granularInputChecks::checkCase(args.rootPath()/args.globalCaseName())
+    );
     \endverbatim
 
 SourceFiles
@@ -278,8 +282,10 @@ public:
         static void checkGravity(const dictionary& gDict);
 
         //- Every check above and granularProperties', on the files of the
-        //  case folder caseDir
-        static void checkCase(const fileName& caseDir);
+        //  case folder caseDir. Returns the fields the solver reads at its
+        //  start: the granular phase fraction, U, p_rgh and the fields the
+        //  rheology solves for.
+        static wordList checkCase(const fileName& caseDir);
 };
 
 
