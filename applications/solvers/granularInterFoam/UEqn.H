@@ -29,8 +29,9 @@ surfaceScalarField muf
     }()
 );
 
-// Coulomb walls take their wall cells' viscosity (see coulombWallFriction)
-coulombWallFrictionFvPatchVectorField::setWallViscosity(U, mu, muf);
+// Walls that set their stress from the wall cells (cellViscosityWall: the
+// Coulomb wall) take the wall cells' viscosity
+rheology.correctWallViscosity(mu, muf);
 
 // Wall conditions (coulombWallFriction) see the viscosity of the wall flux.
 // Not the coupled patches: there mu holds the neighbour cells' viscosity, which

@@ -39,7 +39,7 @@ const dimensionedScalar& rho2 = mixture.rho2();
 
 // The granular phase is phase 1 and uses the muI viscosityModel (checked here,
 // before the other fields; its rheology is taken in createGranularControls.H)
-viscosityModels::muI::rheology(mixture.nuModel1(), mixture.phase1Name());
+granularRheology::lookup(mesh, alpha1.name());
 
 volScalarField rho
 (

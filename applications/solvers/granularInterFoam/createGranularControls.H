@@ -31,7 +31,7 @@ const viscosityInterpolationType viscosityInterpolation =
 
 // The granular phase's rheology (any of the granularRheology family)
 const granularRheology& rheology =
-    viscosityModels::muI::rheology(mixture.nuModel1(), mixture.phase1Name());
+    granularRheology::lookup(mesh, alpha1.name());
 
 
 // The Courant numbers by kind of cell (log, courant.dat) and the time step

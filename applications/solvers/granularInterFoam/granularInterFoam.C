@@ -41,11 +41,12 @@ Description
       confined heap flow's velocity was 27 % low at 40 cells next to its
       yield surface (0.1 % with face), the inclined plane 8 times less
       accurate at 32 cells. The mixture viscosity 'mu' is registered, with
-      the viscosity of the wall flux on the patches, for wall conditions; on
-      coulombWallFriction walls that is the wall cell's viscosity
-      (coulombWallFrictionFvPatchVectorField::setWallViscosity: a face
-      viscosity mu(I) p/gammaDot of the wall face would make the wall stress
-      mu(I) p whatever the slip).
+      the viscosity of the wall flux on the patches; on walls that set their
+      stress from the wall cells (cellViscosityWall: coulombWallFriction)
+      that is the wall cell's viscosity, given by the rheology
+      (granularRheology::correctWallViscosity: a face viscosity
+      mu(I) p/gammaDot of the wall face would make the wall stress mu(I) p
+      whatever the slip).
     - Optional slope driving for layers periodic along the slope: the
       component of g along slopeDirection is taken out of the hydrostatic
       p_rgh formulation and applied as the body force (rho - rhoAmbient) g_t,
@@ -127,7 +128,6 @@ Usage
 #include "subCycle.H"
 #include "immiscibleIncompressibleTwoPhaseMixture.H"
 #include "muI.H"
-#include "coulombWallFrictionFvPatchVectorField.H"
 #include "CMULES.H"
 #include "EulerDdtScheme.H"
 #include "localEulerDdtScheme.H"

@@ -31,10 +31,31 @@ Foam::granularInput::coefficientList::declaration::declaration
 
 Foam::granularInput::coefficientList::coefficientList
 (
+    const coefficientList& base,
+    std::initializer_list<declaration> list
+)
+:
+    list_(base.list_)
+{
+    list_.insert(list_.end(), list.begin(), list.end());
+    checkBounds();
+}
+
+
+Foam::granularInput::coefficientList::coefficientList
+(
     std::initializer_list<declaration> list
 )
 :
     list_(list)
+{
+    checkBounds();
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::granularInput::coefficientList::checkBounds() const
 {
     for (const declaration& c : list_)
     {
@@ -47,8 +68,6 @@ Foam::granularInput::coefficientList::coefficientList
     }
 }
 
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 const Foam::granularInput::coefficientList::declaration&
 Foam::granularInput::coefficientList::lookup(const word& key) const

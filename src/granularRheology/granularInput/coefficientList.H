@@ -112,6 +112,10 @@ private:
         //  of the input) if there is none
         const declaration& lookup(const word& key) const;
 
+        //- A coefficient bounded by one not declared is a defect of the
+        //  model: a FatalError
+        void checkBounds() const;
+
 
 public:
 
@@ -121,6 +125,13 @@ public:
         coefficientList() = default;
 
         coefficientList(std::initializer_list<declaration> list);
+
+        //- The declarations of base, then those of list
+        coefficientList
+        (
+            const coefficientList& base,
+            std::initializer_list<declaration> list
+        );
 
 
     // Member Functions

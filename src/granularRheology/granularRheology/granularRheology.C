@@ -8,10 +8,66 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "granularRheology.H"
+#include "cellViscosityWall.H"
+#include "regIOobject.H"
 #include "granularInput.H"
 #include "granularInputSelect.H"
 #include "fvcGrad.H"
 #include "fvMesh.H"
+
+// * * * * * * * * * * * * * * * Local Classes  * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+// The rheology's entry in the mesh's registry
+class granularRheologyRegistration
+:
+    public regIOobject
+{
+    const granularRheology& rheology_;
+
+public:
+
+    TypeName("granularRheologyRegistration");
+
+    granularRheologyRegistration
+    (
+        const granularRheology& rheology,
+        const fvMesh& mesh,
+        const word& name
+    )
+    :
+        regIOobject
+        (
+            IOobject
+            (
+                name,
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                true
+            )
+        ),
+        rheology_(rheology)
+    {}
+
+    const granularRheology& rheology() const
+    {
+        return rheology_;
+    }
+
+    virtual bool writeData(Ostream&) const override
+    {
+        return true;
+    }
+};
+
+defineTypeNameAndDebug(granularRheologyRegistration, 0);
+
+} // End namespace Foam
+
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -437,11 +493,27 @@ Foam::granularRheology::granularRheology
     I_(makeField("I", U.mesh(), dimless, 0)),
     muI_(makeField("muI", U.mesh(), dimless, 0)),
     eta_(makeField("eta", U.mesh(), dimPressure*dimTime, 0)),
-    yielded_(makeField("yielded", U.mesh(), dimless, 0))
+    yielded_(makeField("yielded", U.mesh(), dimless, 0)),
+    wallViscosity_(),
+    registration_(nullptr)
 {
     readShared(dict, modelType);
     pGrain_ == dimensionedScalar("pMin", dimPressure, pMin_);
+
+    registration_.reset
+    (
+        new granularRheologyRegistration
+        (
+            *this, U.mesh(), IOobject::groupName(typeName, alphaName)
+        )
+    );
 }
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::granularRheology::~granularRheology()
+{}
 
 
 // * * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * //
@@ -502,6 +574,44 @@ Foam::granularRheology::coefficientsTable()
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::granularRheology::correctWallViscosity
+(
+    const volScalarField& mu,
+    surfaceScalarField& muf
+) const
+{
+    wallViscosity_.clear();
+    forAll(U_.boundaryField(), patchi)
+    {
+        if (isA<cellViscosityWall>(U_.boundaryField()[patchi]))
+        {
+            muf.boundaryFieldRef()[patchi] =
+                mu.boundaryField()[patchi].patchInternalField();
+            wallViscosity_.set(patchi, muf.boundaryField()[patchi]);
+        }
+    }
+}
+
+
+const Foam::scalarField& Foam::granularRheology::wallViscosity
+(
+    const label patchi
+) const
+{
+    if (!wallViscosity_.found(patchi))
+    {
+        FatalErrorInFunction
+            << "The wall viscosity of patch "
+            << U_.mesh().boundary()[patchi].name() << " was not set: its"
+            << " condition takes the wall cells' viscosity, which the solver"
+            << " gives through granularRheology::correctWallViscosity"
+            << " (granularInterFoam does; stock interFoam does not)"
+            << exit(FatalError);
+    }
+    return wallViscosity_[patchi];
+}
+
 
 Foam::tmp<Foam::volScalarField> Foam::granularRheology::nu() const
 {
@@ -649,6 +759,34 @@ void Foam::granularRheology::correct(const volScalarField& pGrainUnclipped)
     pGrain_ = max(pGrainUnclipped, dimensionedScalar("pMin", dimPressure, pMin_));
     pGrain_.correctBoundaryConditions();
     update();
+}
+
+
+const Foam::granularRheology& Foam::granularRheology::lookup
+(
+    const objectRegistry& db,
+    const word& alphaName
+)
+{
+    const objectRegistry& mesh = db;
+    const wordList names(mesh.sortedNames<granularRheologyRegistration>());
+    const word wanted(IOobject::groupName(typeName, alphaName));
+
+    if (alphaName.empty() && names.size() == 1)
+    {
+        return mesh.lookupObject<granularRheologyRegistration>(names[0])
+            .rheology();
+    }
+    if (!mesh.foundObject<granularRheologyRegistration>(wanted))
+    {
+        FatalErrorInFunction
+            << "No granular rheology " << (alphaName.empty() ? "" : "of ")
+            << alphaName << " on " << mesh.name()
+            << ": the granular phase must use transportModel muI (in"
+            << " constant/transportProperties); rheologies here: "
+            << names << exit(FatalError);
+    }
+    return mesh.lookupObject<granularRheologyRegistration>(wanted).rheology();
 }
 
 

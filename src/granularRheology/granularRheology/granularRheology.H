@@ -238,6 +238,14 @@ protected:
         volScalarField eta_;
         volScalarField yielded_;
 
+        //- The viscosity of the wall flux on the patches of U whose
+        //  condition is a cellViscosityWall (correctWallViscosity)
+        mutable HashTable<scalarField, label, Hash<label>> wallViscosity_;
+
+        //- The rheology's entry in the mesh's registry, by which the
+        //  solver, wall conditions and function objects find it (lookup)
+        autoPtr<regIOobject> registration_;
+
 
     // Protected Member Functions
 
@@ -393,10 +401,19 @@ public:
 
 
     //- Destructor
-    virtual ~granularRheology() = default;
+    virtual ~granularRheology();
 
 
     // Member Functions
+
+        //- The rheology of the granular phase fraction alphaName in the
+        //  registry of a mesh (the one rheology there if alphaName is
+        //  empty): a FatalError naming those there if there is none
+        static const granularRheology& lookup
+        (
+            const objectRegistry& db,
+            const word& alphaName = word::null
+        );
 
         //- The keywords this class reads (without those of the models)
         static wordList keywords();
@@ -453,6 +470,20 @@ public:
 
             //- Kinematic viscosity of the granular phase, eta/(phi rhoS)
             tmp<volScalarField> nu() const;
+
+            //- The face viscosity of the wall flux on the walls that take
+            //  their cells' (U's conditions that are cellViscosityWall):
+            //  set there from the cell viscosity mu, and kept for the
+            //  conditions (wallViscosity)
+            void correctWallViscosity
+            (
+                const volScalarField& mu,
+                surfaceScalarField& muf
+            ) const;
+
+            //- The viscosity of the wall flux on patch patchi as the last
+            //  correctWallViscosity set it: a FatalError if it did not
+            const scalarField& wallViscosity(const label patchi) const;
 
             //- Viscosity on the faces [Pa s], the rheology's law evaluated
             //  with the face values of the last correct() (see each

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "coulombWallFrictionFvPatchVectorField.H"
+#include "granularRheology.H"
 #include "granularInput.H"
 #include "volFields.H"
 #include "surfaceFields.H"
@@ -64,7 +65,6 @@ coulombWallFrictionFvPatchVectorField
     partialSlipFvPatchVectorField(p, iF),
     muW_(0),
     pGrainName_("pGrain"),
-    muName_("mu"),
     alphaName_("alpha.grains")
 {
     refValue() = Zero;
@@ -90,7 +90,6 @@ coulombWallFrictionFvPatchVectorField
         )
     ),
     pGrainName_(dict.getOrDefault<word>("pGrain", "pGrain")),
-    muName_(dict.getOrDefault<word>("mu", "mu")),
     alphaName_(dict.getOrDefault<word>("alpha", "alpha.grains"))
 {
     refValue() = Zero;
@@ -140,7 +139,6 @@ coulombWallFrictionFvPatchVectorField
     partialSlipFvPatchVectorField(ptf, p, iF, mapper),
     muW_(ptf.muW_),
     pGrainName_(ptf.pGrainName_),
-    muName_(ptf.muName_),
     alphaName_(ptf.alphaName_)
 {}
 
@@ -154,7 +152,6 @@ coulombWallFrictionFvPatchVectorField
     partialSlipFvPatchVectorField(ptf),
     muW_(ptf.muW_),
     pGrainName_(ptf.pGrainName_),
-    muName_(ptf.muName_),
     alphaName_(ptf.alphaName_)
 {}
 
@@ -169,30 +166,11 @@ coulombWallFrictionFvPatchVectorField
     partialSlipFvPatchVectorField(ptf, iF),
     muW_(ptf.muW_),
     pGrainName_(ptf.pGrainName_),
-    muName_(ptf.muName_),
     alphaName_(ptf.alphaName_)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::coulombWallFrictionFvPatchVectorField::setWallViscosity
-(
-    const volVectorField& U,
-    const volScalarField& mu,
-    surfaceScalarField& muf
-)
-{
-    forAll(muf.boundaryField(), patchi)
-    {
-        if (isA<coulombWallFrictionFvPatchVectorField>(U.boundaryField()[patchi]))
-        {
-            muf.boundaryFieldRef()[patchi] =
-                mu.boundaryField()[patchi].patchInternalField();
-        }
-    }
-}
-
 
 Foam::wordList Foam::coulombWallFrictionFvPatchVectorField::keywords()
 {
@@ -202,7 +180,7 @@ Foam::wordList Foam::coulombWallFrictionFvPatchVectorField::keywords()
         #if (OPENFOAM >= 2112)
         "useImplicit",
         #endif
-        "value", "muW", "pGrain", "mu", "alpha", "valueFraction"
+        "value", "muW", "pGrain", "alpha", "valueFraction"
     });
 }
 
@@ -219,7 +197,9 @@ void Foam::coulombWallFrictionFvPatchVectorField::updateCoeffs()
     if (muW_ > 0)
     {
         const scalarField& pGrain = lookupPatchField("pGrain", pGrainName_);
-        const scalarField& mu = lookupPatchField("mu", muName_);
+        const scalarField& mu =
+            granularRheology::lookup(db(), alphaName_)
+           .wallViscosity(patch().index());
         const scalarField& alpha = lookupPatchField("alpha", alphaName_);
 
         const vectorField nHat(patch().nf());
@@ -253,7 +233,6 @@ void Foam::coulombWallFrictionFvPatchVectorField::write(Ostream& os) const
     fvPatchVectorField::write(os);
     os.writeEntry("muW", muW_);
     os.writeEntryIfDifferent<word>("pGrain", "pGrain", pGrainName_);
-    os.writeEntryIfDifferent<word>("mu", "mu", muName_);
     os.writeEntryIfDifferent<word>("alpha", "alpha.grains", alphaName_);
     valueFraction().writeEntry("valueFraction", os);
     writeEntry("value", os);

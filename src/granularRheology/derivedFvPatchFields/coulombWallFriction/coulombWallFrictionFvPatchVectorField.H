@@ -37,12 +37,13 @@ Description
     the Coulomb balance; it vanishes on a flat wall with no penetration and
     no variation of the normal velocity along it.
 
-    mu is the patch value of the registered field 'mu'. granularInterFoam
-    registers the mixture viscosity under that name and, on Coulomb walls,
-    gives both the wall flux and this patch the wall cell's viscosity: a
-    viscosity evaluated with the wall face's own shear rate, mu(I) p/gammaDot,
-    would make the wall stress mu(I) p whatever the slip. It also needs the
-    granularRheology's pGrain.
+    mu is the viscosity of the wall flux, the wall cells' viscosity: the
+    condition is a cellViscosityWall, whose face viscosity the rheology sets
+    to the wall cells' (granularRheology::correctWallViscosity, which
+    granularInterFoam calls before its momentum equation) and gives back
+    (granularRheology::wallViscosity): a viscosity evaluated with the wall
+    face's own shear rate, mu(I) p/gammaDot, would make the wall stress
+    mu(I) p whatever the slip. It also needs the granularRheology's pGrain.
 
     Tested (validation/tests/test_coulomb_wall.py): a plug on a frictionless
     bed between two such walls slides with the acceleration of its momentum
@@ -56,7 +57,6 @@ Usage
         type            coulombWallFriction;
         muW             0.3;            // wall friction coefficient, [0, 10]
         pGrain          pGrain;         // optional, default pGrain
-        mu              mu;             // optional, default mu
         alpha           alpha.grains;   // optional, default alpha.grains
         value           uniform (0 0 0);
     }
@@ -72,6 +72,7 @@ Usage
 
 See also
     Foam::fv::sidewallFriction, its quasi-2D counterpart
+    Foam::cellViscosityWall
 
 SourceFiles
     coulombWallFrictionFvPatchVectorField.C
@@ -82,6 +83,7 @@ SourceFiles
 #define coulombWallFrictionFvPatchVectorField_H
 
 #include "partialSlipFvPatchFields.H"
+#include "cellViscosityWall.H"
 #include "volFieldsFwd.H"
 #include "surfaceFieldsFwd.H"
 
@@ -96,7 +98,8 @@ namespace Foam
 
 class coulombWallFrictionFvPatchVectorField
 :
-    public partialSlipFvPatchVectorField
+    public partialSlipFvPatchVectorField,
+    public cellViscosityWall
 {
     // Private Data
 
@@ -107,7 +110,6 @@ class coulombWallFrictionFvPatchVectorField
         word pGrainName_;
 
         //- Name of the mixture's dynamic viscosity
-        word muName_;
 
         //- Name of the granular phase fraction
         word alphaName_;
@@ -196,19 +198,6 @@ public:
 
         //- The keywords of the entry of a patch: this condition's and the
         //  generic ones of every patch field (type, patchType, value)
-        //- Set the face viscosity muf of every coulombWallFriction patch
-        //  of U to its wall cells' viscosity mu. The wall converts its
-        //  stress muW pGrain into a slip velocity with the viscosity of the
-        //  wall flux, which must not depend on the wall's own shear rate: a
-        //  viscosity mu(I) p/gammaDot of the wall face would make the wall
-        //  stress mu(I) p whatever the slip
-        static void setWallViscosity
-        (
-            const volVectorField& U,
-            const volScalarField& mu,
-            surfaceScalarField& muf
-        );
-
         static wordList keywords();
 
         scalar muW() const { return muW_; }

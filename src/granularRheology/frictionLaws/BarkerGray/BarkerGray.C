@@ -32,9 +32,6 @@ namespace frictionLaws
 Foam::frictionLaws::BarkerGray::BarkerGray(const dictionary& dict)
 :
     frictionLaw(),
-    mus_(0),
-    mu2_(0),
-    I0_(0),
     muInf_(0),
     alpha_(0),
     I1N_(0),
@@ -67,19 +64,9 @@ Foam::frictionLaws::BarkerGray::coefficients()
 {
     using granularInput::range;
     static const granularInput::coefficientList list
-    ({
+    (
+        sharedCoefficients(),
         {
-            "mus", dimless, "static friction coefficient",
-            range::between(0, 10, false, true)
-        },
-        {
-            "mu2", dimless, "dynamic friction coefficient",
-            range::between(0, 10, false, true), "mus"
-        },
-        {
-            "I0", dimless, "inertial number scale",
-            range::between(0, 100, false, true)
-        },
         {
             "muInf", dimless, "high-I friction slope",
             range::between(0, 10, true, true)
@@ -89,7 +76,8 @@ Foam::frictionLaws::BarkerGray::coefficients()
             "low-I regularisation exponent (well posed below 2)",
             range::between(0, 2)
         }
-    });
+        }
+    );
     return list;
 }
 
@@ -109,9 +97,7 @@ void Foam::frictionLaws::BarkerGray::read(const dictionary& dict)
     }
     const dictionary& coeffs = dict.optionalSubDict(typeName + "Coeffs");
 
-    mus_ = declared.get(coeffs, "mus");
-    mu2_ = declared.get(coeffs, "mu2");
-    I0_ = declared.get(coeffs, "I0");
+    readShared(coeffs, declared);
     muInf_ = declared.get(coeffs, "muInf");
     alpha_ = declared.get(coeffs, "alpha");
 

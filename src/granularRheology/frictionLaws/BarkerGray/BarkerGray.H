@@ -69,9 +69,6 @@ class BarkerGray
 {
     // Private Data
 
-        scalar mus_;
-        scalar mu2_;
-        scalar I0_;
         scalar muInf_;
         scalar alpha_;
 
@@ -118,7 +115,8 @@ public:
 
     // Member Functions
 
-        //- The coefficients: keyword, meaning, dimensions and range, as
+        //- The coefficients (frictionLaw's shared ones, mus, mu2 and I0, and
+        //  muInf and alpha): keyword, meaning, dimensions and range, as
         //  read() reads them and the reader of the shared dictionary checks
         //  them when another model is selected
         static const granularInput::coefficientList& coefficients();
@@ -134,11 +132,6 @@ public:
         }
 
         virtual scalar dmudI(const scalar I) const override;
-
-        virtual scalar staticFriction() const override
-        {
-            return mus_;
-        }
 
         //- Lower well-posedness root of the upper branch
         scalar I1N() const

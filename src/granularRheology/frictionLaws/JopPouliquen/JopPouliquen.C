@@ -31,10 +31,7 @@ namespace frictionLaws
 
 Foam::frictionLaws::JopPouliquen::JopPouliquen(const dictionary& dict)
 :
-    frictionLaw(),
-    mus_(0),
-    mu2_(0),
-    I0_(0)
+    frictionLaw()
 {
     read(dict);
 }
@@ -59,23 +56,7 @@ void Foam::frictionLaws::JopPouliquen::mu
 const Foam::granularInput::coefficientList&
 Foam::frictionLaws::JopPouliquen::coefficients()
 {
-    using granularInput::range;
-    static const granularInput::coefficientList list
-    ({
-        {
-            "mus", dimless, "static friction coefficient",
-            range::between(0, 10, false, true)
-        },
-        {
-            "mu2", dimless, "limiting friction coefficient at large I",
-            range::between(0, 10, false, true), "mus"
-        },
-        {
-            "I0", dimless, "inertial number scale",
-            range::between(0, 100, false, true)
-        }
-    });
-    return list;
+    return sharedCoefficients();
 }
 
 
@@ -94,9 +75,7 @@ void Foam::frictionLaws::JopPouliquen::read(const dictionary& dict)
     }
     const dictionary& coeffs = dict.optionalSubDict(typeName + "Coeffs");
 
-    mus_ = declared.get(coeffs, "mus");
-    mu2_ = declared.get(coeffs, "mu2");
-    I0_ = declared.get(coeffs, "I0");
+    readShared(coeffs, declared);
 }
 
 

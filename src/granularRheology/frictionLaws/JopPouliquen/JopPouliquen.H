@@ -50,13 +50,6 @@ class JopPouliquen
 :
     public frictionLaw
 {
-    // Private Data
-
-        scalar mus_;
-        scalar mu2_;
-        scalar I0_;
-
-
 public:
 
     //- Runtime type information
@@ -74,9 +67,10 @@ public:
 
     // Member Functions
 
-        //- The coefficients: keyword, meaning, dimensions and range, as
-        //  read() reads them and the reader of the shared dictionary checks
-        //  them when another model is selected
+        //- The coefficients (frictionLaw's shared ones, mus, mu2 and I0):
+        //  keyword, meaning, dimensions and range, as read() reads them and
+        //  the reader of the shared dictionary checks them when another
+        //  model is selected
         static const granularInput::coefficientList& coefficients();
 
         virtual scalar mu(const scalar I) const override
@@ -87,23 +81,6 @@ public:
         virtual scalar dmudI(const scalar I) const override
         {
             return (mu2_ - mus_)*I0_/sqr(I0_ + I);
-        }
-
-        virtual scalar staticFriction() const override
-        {
-            return mus_;
-        }
-
-        //- The friction at large I
-        scalar limitingFriction() const
-        {
-            return mu2_;
-        }
-
-        //- The inertial number scale
-        scalar inertialNumberScale() const
-        {
-            return I0_;
         }
 
         virtual void mu

@@ -21,6 +21,49 @@ namespace Foam
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * //
 
+Foam::frictionLaw::frictionLaw()
+:
+    mus_(0),
+    mu2_(0),
+    I0_(0)
+{}
+
+
+const Foam::granularInput::coefficientList&
+Foam::frictionLaw::sharedCoefficients()
+{
+    using granularInput::range;
+    static const granularInput::coefficientList list
+    ({
+        {
+            "mus", dimless, "static friction coefficient",
+            range::between(0, 10, false, true)
+        },
+        {
+            "mu2", dimless, "limiting friction coefficient of the rise over I0",
+            range::between(0, 10, false, true), "mus"
+        },
+        {
+            "I0", dimless, "inertial number scale",
+            range::between(0, 100, false, true)
+        }
+    });
+    return list;
+}
+
+
+void Foam::frictionLaw::readShared
+(
+    const dictionary& coeffs,
+    const granularInput::coefficientList& declared
+)
+{
+    mus_ = declared.get(coeffs, "mus");
+    mu2_ = declared.get(coeffs, "mu2");
+    I0_ = declared.get(coeffs, "I0");
+}
+
+
 Foam::autoPtr<Foam::frictionLaw> Foam::frictionLaw::New
 (
     const dictionary& dict

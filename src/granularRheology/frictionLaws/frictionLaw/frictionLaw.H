@@ -13,22 +13,26 @@ Description
     the ratio of shear stress to pressure as a function of the inertial
     number I = |gammaDot| d/sqrt(p/rhoS).
 
-    A law supplies mu(I), its derivative mu'(I) and its static friction
-    coefficient mus (the Drucker-Prager yield threshold |tau| >= mus p).
+    Every law rises from its static friction coefficient mus (the
+    Drucker-Prager yield threshold |tau| >= mus p) towards mu2 over the
+    inertial number scale I0: the base class reads these three, declared
+    once (sharedCoefficients), and a law adds its own (BarkerGray's muInf
+    and alpha). A law supplies mu(I) and its derivative mu'(I).
     From mu and mu' the base class evaluates the well-posedness criterion of
     Barker, Schaeffer, Bohorquez & Gray (JFM 2015) for incompressible mu(I)
     flow,
         C(I) = 4 X^2 - 4 X + mu^2 (1 - X/2)^2,   X = I mu'(I)/mu(I),
     (C < 0: well posed) and the interval of I on which it holds.
 
-    A law owns its coefficients: it reads and checks them in read(), where it
-    also computes once whatever derived constants it needs. It declares
-    them, keyword, meaning, dimensions and range, once in a static
-    coefficients() (a granularInput::coefficientList) that its read() reads
-    them with, so that the reader of the shared rheology dictionary refuses
-    any other keyword and holds the keywords of a law not selected to their
-    law's ranges. Adding a law is one new class pair derived from this one,
-    registered with addToRunTimeSelectionTable and
+    A law owns its coefficients: it reads and checks them in read()
+    (readShared() for mus, mu2 and I0), where it also computes once whatever
+    derived constants it needs. It declares them, keyword, meaning,
+    dimensions and range, once in a static coefficients() (a
+    granularInput::coefficientList: sharedCoefficients() and its own) that
+    its read() reads them with, so that the reader of the shared rheology
+    dictionary refuses any other keyword and holds the keywords of a law not
+    selected to their law's ranges. Adding a law is one new class pair
+    derived from this one, registered with addToRunTimeSelectionTable and
     granularInput::addCoefficients, plus one line in Make/files.
 
 Usage
@@ -72,7 +76,27 @@ class frictionLaw
 {
 protected:
 
+    // Protected Data
+
+        //- Static friction coefficient
+        scalar mus_;
+
+        //- Limiting friction coefficient of the rise over I0
+        scalar mu2_;
+
+        //- Inertial number scale
+        scalar I0_;
+
+
     // Protected Member Functions
+
+        //- Read mus, mu2 and I0 of coeffs with the declarations of a law's
+        //  coefficients() (which hold sharedCoefficients())
+        void readShared
+        (
+            const dictionary& coeffs,
+            const granularInput::coefficientList& declared
+        );
 
         //- The first interval of I in [1e-12, 1e6] on which C(I) < 0, from
         //  a logarithmic scan (40 points a decade) refined by bisection;
@@ -104,7 +128,7 @@ public:
 
     // Constructors
 
-        frictionLaw() = default;
+        frictionLaw();
 
         //- No copy construct
         frictionLaw(const frictionLaw&) = delete;
@@ -123,6 +147,10 @@ public:
         static HashTable<granularInput::coefficientList>&
             coefficientsTable();
 
+        //- The coefficients every law reads: mus (0, 10], mu2 (mus, 10],
+        //  I0 (0, 100]
+        static const granularInput::coefficientList& sharedCoefficients();
+
 
     //- Destructor
     virtual ~frictionLaw() = default;
@@ -137,7 +165,22 @@ public:
         virtual scalar dmudI(const scalar I) const = 0;
 
         //- Static friction coefficient mus: yield at |tau| = mus p
-        virtual scalar staticFriction() const = 0;
+        scalar staticFriction() const noexcept
+        {
+            return mus_;
+        }
+
+        //- Limiting friction coefficient mu2 of the rise over I0
+        scalar limitingFriction() const noexcept
+        {
+            return mu2_;
+        }
+
+        //- Inertial number scale I0
+        scalar inertialNumberScale() const noexcept
+        {
+            return I0_;
+        }
 
         //- mu(I) of a whole field (a law may override it for speed)
         virtual void mu(const scalarField& I, scalarField& result) const;

@@ -434,9 +434,9 @@ void Foam::granularRheologies::nonlocalFluidity::readModel
         localFluidity_ = localFluidityTypeNames[is[0].wordToken()];
     }
 
-    const auto* law =
-        dynamic_cast<const frictionLaws::JopPouliquen*>(frictionLaw_.get());
-    if (!law)
+    // The local law of the fluidity is the linear one of mus, mu2 and I0, or
+    // Jop-Pouliquen's itself: another law's shape is not taken
+    if (frictionLaw_->type() != frictionLaws::JopPouliquen::typeName)
     {
         granularInput::fail
         (
@@ -446,9 +446,9 @@ void Foam::granularRheologies::nonlocalFluidity::readModel
             " not " + frictionLaw_->type()
         );
     }
-    mus_ = law->staticFriction();
-    mu2_ = law->limitingFriction();
-    I0_ = law->inertialNumberScale();
+    mus_ = frictionLaw_->staticFriction();
+    mu2_ = frictionLaw_->limitingFriction();
+    I0_ = frictionLaw_->inertialNumberScale();
     b_ = (mu2_ - mus_)/I0_;
     if (!(b_ > 0))
     {

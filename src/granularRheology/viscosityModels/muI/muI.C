@@ -149,25 +149,6 @@ Foam::viscosityModels::muI::muI
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-const Foam::granularRheology& Foam::viscosityModels::muI::rheology
-(
-    const viscosityModel& model,
-    const word& phaseName
-)
-{
-    const auto* granular = dynamic_cast<const muI*>(&model);
-    if (!granular)
-    {
-        FatalIOErrorInFunction(model.viscosityProperties())
-            << "The granular phase '" << phaseName << "' (the first of"
-            << " 'phases') must use transportModel " << typeName << ", not "
-            << model.type() << ", in "
-            << model.viscosityProperties().name() << exit(FatalIOError);
-    }
-    return granular->rheology();
-}
-
-
 bool Foam::viscosityModels::muI::read(const dictionary& viscosityProperties)
 {
     viscosityModel::read(viscosityProperties);

@@ -132,15 +132,6 @@ public:
             return *rheology_;
         }
 
-        //- The rheology of a phase's viscosity model, which must be muI: a
-        //  FatalIOError naming the phase and transportProperties otherwise
-        //  (for a solver that needs the granular phase's rheology)
-        static const granularRheology& rheology
-        (
-            const viscosityModel& model,
-            const word& phaseName
-        );
-
         virtual tmp<volScalarField> nu() const override
         {
             return rheology_->nu();
