@@ -10,9 +10,8 @@
     // once nu dt/dx^2 >> 1.
     // The floor is the inertia rho/dt, not a fraction of A: where the
     // viscosity is capped (static zone, free-surface face) A ~ 1e10 rho/dt,
-    // and a floor 0.1 A left rAtU ~ 1e-12, so that the column's pressure was
-    // tied to the reference through coefficients 1e10 weaker than the air's
-    // and jumped by ~1e5 Pa (issue 6).
+    // and a fraction of A would tie the column's pressure to the reference
+    // through coefficients 1e10 weaker than the air's (doc/models.md)
     const volScalarField rAtU
     (
         "rAtU",

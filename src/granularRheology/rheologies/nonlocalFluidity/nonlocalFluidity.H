@@ -71,12 +71,8 @@ Description
     rate where the fluidity is at the cap's floor or nonlocal (the factor
     holds the cells' strain rates): there an odd-even velocity mode is
     weakly damped, and the friction carried (muI) alternates from cell to
-    cell in stopped layers and near the free surface of thin ones. Two
-    alternatives were tried and were worse: the face's local fluidity plus
-    the cells' excess g - g_loc (the face stress then falls with the face
-    strain rate where g < g_loc, which grew the mode), and a factor 0 in
-    capped cells (the mode stayed, the source of g seeing the cells'
-    strain rates).
+    cell in stopped layers and near the free surface of thin ones (the
+    other face viscosities tried: doc/models.md).
 
     The time step: the fluidity and the velocity are coupled through the
     strain rate of the last corrector, which at steps above t0 oscillated
