@@ -71,6 +71,7 @@ STANDARD_ENTRIES = [
     ("system/fvSolution", "tolerance", "-1e-6", "tolerance"),
     ("constant/transportProperties", "air.nu", "1e300", "nu"),
     ("constant/transportProperties", "sigma", "1e300", "sigma"),
+    ("constant/turbulenceProperties", "simulationType", "RAS", "simulationType"),
 ]
 
 

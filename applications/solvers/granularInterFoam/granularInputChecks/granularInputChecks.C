@@ -919,6 +919,21 @@ void Foam::granularInputChecks::checkGravity(const dictionary& gDict)
 }
 
 
+void Foam::granularInputChecks::checkTurbulenceProperties
+(
+    const dictionary& dict
+)
+{
+    getChoice
+    (
+        dict, "simulationType",
+        "model of turbulence (granularInterFoam has none: the file is read"
+        " by stock interFoam only)",
+        wordList({"laminar"})
+    );
+}
+
+
 Foam::wordList Foam::granularInputChecks::checkCase(const fileName& caseDir)
 {
     checkControlDict(readCaseFile(caseDir, "system/controlDict"));
@@ -938,6 +953,14 @@ Foam::wordList Foam::granularInputChecks::checkCase(const fileName& caseDir)
     );
 
     checkGravity(readCaseFile(caseDir, "constant/g"));
+
+    if (isFile(caseDir/"constant"/"turbulenceProperties"))
+    {
+        checkTurbulenceProperties
+        (
+            readCaseFile(caseDir, "constant/turbulenceProperties")
+        );
+    }
 
     const dictionary granularProperties
     (

@@ -50,6 +50,8 @@ Description
     - constant/transportProperties: two phases, each rho (0, 1e5] kg/m3 and,
       for a Newtonian phase, nu (0, 1] m2/s; a constant sigma [0, 10] N/m;
     - constant/g: a finite vector of magnitude (0, 1e3] m/s2;
+    - constant/turbulenceProperties, if present (stock interFoam reads it,
+      granularInterFoam has no turbulence model): simulationType laminar;
     - constant/granularProperties (mandatory): see granularControls.
 
     An entry OpenFOAM reads with a default may be left out, as OpenFOAM
@@ -280,6 +282,11 @@ public:
 
         //- constant/g: the gravitational acceleration
         static void checkGravity(const dictionary& gDict);
+
+        //- constant/turbulenceProperties, when a case has one (stock
+        //  interFoam reads it; granularInterFoam has no turbulence model):
+        //  simulationType must be laminar, rather than being ignored
+        static void checkTurbulenceProperties(const dictionary& dict);
 
         //- Every check above and granularProperties', on the files of the
         //  case folder caseDir. Returns the fields the solver reads at its
