@@ -34,6 +34,9 @@ const granularRheology& rheology =
     granularRheology::lookup(mesh, alpha1.name());
 
 
+// The interface's Courant limit (controlDict, checked at start-up)
+const scalar maxAlphaCo(runTime.controlDict().get<scalar>("maxAlphaCo"));
+
 // The Courant numbers by kind of cell (log, courant.dat) and the time step
 granularCourant courant
 (

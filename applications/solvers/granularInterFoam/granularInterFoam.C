@@ -199,7 +199,7 @@ int main(int argc, char *argv[])
         (
             adjustTimeStep,
             maxCo,
-            runTime.controlDict().get<scalar>("maxAlphaCo"),
+            maxAlphaCo,
             maxDeltaT
         );
 
