@@ -276,8 +276,9 @@ CHUTE_MESHES = {"default": (100, 16, 10, 6), "fine": (200, 32, 20, 12)}
 CHUTE_WINDOW = 0.1
 
 
-#: Stock interFoam cannot run the Coulomb walls (they read the solver's registered mu):
-#: for the comparison both solvers get no-slip side walls
+#: Stock interFoam cannot run the Coulomb walls (their wall viscosity is the rheology's
+#: correctWallViscosity, which granularInterFoam calls): for the comparison both solvers
+#: get no-slip side walls
 NO_SLIP_WALLS = (("0/U", "boundaryField.sideWalls", "{ type noSlip; }"),)
 
 
@@ -793,7 +794,7 @@ def main(argv: list[str]) -> int:
                "and fields read) included. maxCo 2 and 5 give the same run: maxDeltaT "
                "(0.05 s) caps both.",
                "3D chute against stock interFoam: both with no-slip side walls (the Coulomb "
-               "walls need the solver's registered mu), stock interFoam's grains Newtonian "
+               "walls need granularInterFoam's wall viscosity), stock interFoam's grains Newtonian "
                "(nu 1e-4 m2/s), its PISO corrector; granularInterFoam with its tutorial "
                "settings (mu(I), face viscosity, SIMPLEC).",
                "3D chute: hierarchical decomposition (2 1 1), cut across the chute's length; "
