@@ -5,8 +5,11 @@ integer in an interval, or a word among allowed values), and the checks between 
 (mu2 above mus, the time averages starting before endTime, at most 1e7 cells).
 :func:`check` holds a case's entries against it and returns every problem, each naming
 the keyword; unknown entries (with the closest known keyword) and missing ones count
-too.  The ranges are those of the project's shared table, which the library and solver
-checks apply to the same quantities.
+too.  The entries that feed the solver's and the library's own (the rheology, the
+ambient air and gravity, the time controls) take their ranges and words from the C++
+declarations (:mod:`granular_validation.input_rules`); the geometry and the checks
+between entries, which the C++ cannot see (the mesh's resolution of a case, an orifice
+narrower than the silo), are this module's.
 
 The entries come in shared blocks (the rheology, the ambient air and gravity, the time
 controls) and a geometry block per case.
@@ -19,8 +22,10 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
-__all__ = ["Number", "Integer", "Word", "CaseSchema", "SCHEMAS", "check",
-           "describe_value"]
+from . import input_rules
+
+__all__ = ["Number", "Integer", "Word", "CaseSchema", "SCHEMAS", "RESTART_SAFE", "SOURCES",
+           "check", "declared", "describe_value", "selected"]
 
 
 def describe_value(value: object) -> str:
@@ -49,12 +54,7 @@ def describe_value(value: object) -> str:
     return f"a list ({' '.join(map(str, items))})"
 
 
-def _fmt(x: float) -> str:
-    """A bound as the shared table writes it: 1e6, 1e-9, 0.5, 90."""
-    if x != 0 and not 1e-3 <= abs(x) < 1e3:
-        mantissa, exponent = f"{x:e}".split("e")
-        return f"{mantissa.rstrip('0').rstrip('.')}e{int(exponent)}"
-    return f"{x:g}"
+_fmt = input_rules.format_bound
 
 
 #: OpenFOAM reads a number of magnitude at most this as 0 (doubleScalarVSMALL)
@@ -79,9 +79,13 @@ class Number:
     low_closed: bool = False
     high_closed: bool = True
     unit: str = ""
+    #: The entry whose value raises the lower end (mu2 above mus), checked between
+    #: entries; named as the lower end in the interval
+    above: str = ""
 
     def interval(self) -> str:
-        return (f"{'[' if self.low_closed else '('}{_fmt(self.low)}, {_fmt(self.high)}"
+        low = self.above or _fmt(self.low)
+        return (f"{'[' if self.low_closed else '('}{low}, {_fmt(self.high)}"
                 f"{']' if self.high_closed else ')'}")
 
     def problem(self, value: object) -> str | None:
@@ -147,46 +151,84 @@ MAX_CELLS = 1e7
 LENGTH = Number(1e-6, 1e3, low_closed=True, unit="m")
 CELLS = Integer(1, 10000)
 
+_RULES = input_rules.load()
+_RHEOLOGY_PATH = "<grains>/muICoeffs/"
+
+
+def declared(path: str, read_by: str | None = None, file: str | None = None,
+             unit: str | None = None) -> Number:
+    """The entry the C++ declares at ``path`` (input_rules), as a caseSettings number:
+    its range, and its unit unless ``unit`` gives the case's own (the collapse's times
+    in sqrt(H0/g0))."""
+    rule = _RULES.rule(path, read_by, file)
+    return Number(rule.low, rule.high, rule.low_closed, rule.high_closed,
+                  rule.unit if unit is None else unit, rule.above or "")
+
+
+def selected(keyword: str) -> Word:
+    """The selection the C++ declares for ``keyword``: the words of its table."""
+    return Word(_RULES.selection(keyword).choices)
+
+
+#: The C++ entry each caseSettings entry below feeds (its path, the model that reads
+#: it): the ranges come from there
+SOURCES: dict[str, tuple[str, str | None]] = {
+    **{k: (_RHEOLOGY_PATH + k, "granularRheology")
+       for k in ("d", "rhoS", "phi", "pMin", "etaMax")},
+    **{k: (_RHEOLOGY_PATH + k, "frictionLaw") for k in ("mus", "mu2", "I0")},
+    "muInf": (_RHEOLOGY_PATH + "muInf", "BarkerGray"),
+    "alphaBG": (_RHEOLOGY_PATH + "alpha", "BarkerGray"),
+    "lambda": (_RHEOLOGY_PATH + "lambda", "ChauchatMedale"),
+    "A": (_RHEOLOGY_PATH + "A", "nonlocalFluidity"),
+    "t0": (_RHEOLOGY_PATH + "t0", "nonlocalFluidity"),
+    "rhoAir": ("<phase>/rho", None),
+    "nuAir": ("<phase>/nu", None),
+    "g0": ("value", None),
+    "endTime": ("endTime", None),
+    "writeInterval": ("writeInterval", None),
+    "profileInterval": ("functions/<name>/writeInterval", None),
+    "maxCo": ("maxCo", None),
+    "maxDeltaT": ("maxDeltaT", None),
+}
+
+
+def _declared(key: str, unit: str | None = None) -> Number:
+    path, read_by = SOURCES[key]
+    return declared(path, read_by, unit=unit)
+
+
+#: The caseSettings entries a restart may change: those that feed a C++ entry the
+#: restart re-reads and the solution does not depend on (when the run stops and writes,
+#: the limits of its step)
+RESTART_SAFE: tuple[str, ...] = tuple(
+    key for key, (path, read_by) in SOURCES.items()
+    if _RULES.rule(path, read_by).restart_safe)
+
 #: The mu(I) law's parameters that every case passes to the library
 RHEOLOGY: dict[str, Entry] = {
-    "d": Number(0.0, 1.0, unit="m"),
-    "rhoS": Number(0.0, 1e5, unit="kg/m3"),
-    "phi": Number(0.0, 1.0),
-    "mus": Number(0.0, 10.0),
-    "mu2": Number(0.0, 10.0),          # and above mus: _mu2_above_mus
-    "I0": Number(0.0, 100.0),
-    "pMin": Number(0.0, 1e6, unit="Pa"),
-    "etaMax": Number(0.0, 1e12, unit="Pa s"),
-}
+    k: _declared(k) for k in ("d", "rhoS", "phi", "mus", "mu2", "I0", "pMin", "etaMax")}
+# mu2 is also above mus: _mu2_above_mus
 
 #: The choice of friction law and regularisation, with the parameters of the
 #: alternatives (passed through whichever is selected)
 RHEOLOGY_MODELS: dict[str, Entry] = {
-    "frictionLaw": Word(("JopPouliquen", "BarkerGray")),
-    "muInf": Number(0.0, 10.0, low_closed=True),
-    "alphaBG": Number(0.0, 2.0, high_closed=False),
-    "regularisation": Word(("cap", "ChauchatMedale")),
-    "lambda": Number(0.0, 1e6, unit="1/s"),
-    "rheology": Word(("localMuI", "nonlocalFluidity")),
-    "A": Number(0.0, 100.0, low_closed=True),
-    "t0": Number(0.0, 1e6, unit="s"),
-    "localFluidity": Word(("linear", "JopPouliquen")),
+    "frictionLaw": selected("frictionLaw"),
+    "muInf": _declared("muInf"),
+    "alphaBG": _declared("alphaBG"),
+    "regularisation": selected("regularisation"),
+    "lambda": _declared("lambda"),
+    "rheology": selected("rheology"),
+    "A": _declared("A"),
+    "t0": _declared("t0"),
+    "localFluidity": selected("localFluidity"),
 }
 
-AMBIENT: dict[str, Entry] = {
-    "rhoAir": Number(0.0, 1e5, unit="kg/m3"),
-    "nuAir": Number(0.0, 1.0, unit="m2/s"),
-    "g0": Number(0.0, 1e3, unit="m/s2"),
-}
+AMBIENT: dict[str, Entry] = {k: _declared(k) for k in ("rhoAir", "nuAir", "g0")}
 
 SLOPE: dict[str, Entry] = {"theta": Number(0.0, 90.0, high_closed=False, unit="deg")}
 
 TIME: dict[str, Entry] = {
-    "endTime": Number(0.0, 1e6, unit="s"),
-    "writeInterval": Number(0.0, 1e6, unit="s"),
-    "maxCo": Number(0.0, 2.0),
-    "maxDeltaT": Number(1e-9, 1e3, low_closed=True, unit="s"),
-}
+    k: _declared(k) for k in ("endTime", "writeInterval", "maxCo", "maxDeltaT")}
 
 def _mu2_above_mus(s: Mapping[str, object]) -> list[str]:
     if float(s["mu2"]) > float(s["mus"]):  # type: ignore[arg-type]
@@ -256,9 +298,8 @@ CHUTE = CaseSchema(
 
 #: The collapse gives its times in units of sqrt(H0/g0)
 COLLAPSE_TIME: dict[str, Entry] = {
-    "endTime": Number(0.0, 1e6, unit="sqrt(H0/g0)"),
-    "writeInterval": Number(0.0, 1e6, unit="sqrt(H0/g0)"),
-    "profileInterval": Number(0.0, 1e6, unit="sqrt(H0/g0)"),
+    **{k: _declared(k, unit="sqrt(H0/g0)")
+       for k in ("endTime", "writeInterval", "profileInterval")},
     "maxCo": TIME["maxCo"],
     "maxDeltaT": TIME["maxDeltaT"],
 }
@@ -268,7 +309,7 @@ COLUMN_COLLAPSE = CaseSchema(
              "boxLength": Number(1.0, 1000.0),
              "headroom": Number(0.0, 100.0),
              "base": Word(("noSlip", "coulomb")), "muW": Number(0.0, 10.0, low_closed=True),
-             **{**RHEOLOGY, "etaMax": Number(0.0, 1e12, unit="rhoS phi sqrt(g0 L0^3)")},
+             **{**RHEOLOGY, "etaMax": _declared("etaMax", unit="rhoS phi sqrt(g0 L0^3)")},
              **RHEOLOGY_MODELS, **AMBIENT, "dx": LENGTH, **COLLAPSE_TIME},
     cells=_collapse_cells, cell_keywords=("boxLength", "L0", "dx", "a", "headroom"),
     cross_checks=(_mu2_above_mus, _collapse_mesh))
@@ -329,7 +370,7 @@ NONLOCAL_HSTOP = CaseSchema(
     entries={**SLOPE, "hBelow": Number(0.0, 1.0, high_closed=False, unit="h_stop"),
              "hAbove": Number(1.0, 100.0, unit="h_stop"), **RHEOLOGY,
              **{**RHEOLOGY_MODELS, "rheology": Word(("nonlocalFluidity",)),
-                "A": Number(0.0, 100.0)},
+                "A": Number(0.0, _declared("A").high)},
              **AMBIENT, "nz": CELLS, "nzAir": CELLS, "nx": CELLS, **TIME},
     cells=_layers, cell_keywords=("nx", "nz", "nzAir"),
     cross_checks=(_mu2_above_mus, _slope_above_mus))

@@ -104,7 +104,7 @@ def test_bad_number_is_refused(value: object, got: str) -> None:
     ("holyoakeChute38", "averageStart", -1, "[0, 1e6)"), ("holyoakeChute38", "q", 2e4, "(0, 1e4]"),
     ("columnCollapse", "a", 51, "[0.05, 50]"), ("columnCollapse", "headroom", 0, "(0, 100]"),
     ("columnCollapse", "boxLength", 1, "(1, 1e3]"), ("columnCollapse", "dx", 0, "[1e-6, 1e3]"),
-    ("columnCollapse", "pMin", 0, "(0, 1e6]"), ("columnCollapse", "etaMax", 1e13, "(0, 1e12]"),
+    ("columnCollapse", "pMin", -1e-3, "[0, 1e6]"), ("columnCollapse", "etaMax", 1e13, "(0, 1e12]"),
 ])
 def test_out_of_range_is_refused(kind: str, key: str, value: float, interval: str) -> None:
     (problem,) = _problems(kind, **{key: value})
@@ -119,10 +119,10 @@ def test_bad_cell_count_is_refused(value: object) -> None:
 
 def test_bad_word_is_refused() -> None:
     (problem,) = _problems("inclinedPlane", frictionLaw="Jop")
-    assert problem == ("keyword 'frictionLaw' must be one of JopPouliquen, BarkerGray, got the "
+    assert problem == ("keyword 'frictionLaw' must be one of BarkerGray, JopPouliquen, got the "
                        "word 'Jop'")
     (problem,) = _problems("SSH3D", regularisation=1)
-    assert problem.startswith("keyword 'regularisation' must be one of cap, ChauchatMedale")
+    assert problem.startswith("keyword 'regularisation' must be one of ChauchatMedale, cap")
 
 
 def test_unknown_and_missing_entries() -> None:

@@ -68,9 +68,9 @@
 
             // The cell velocity takes the momentum equation's own 1/A: with
             // rAtU (the SIMPLEC update) a pressure imbalance left where the
-            // viscosity is capped (the free-surface faces) relaxed only at
-            // rAU/rAtU ~ 1e-10 per corrector and froze there, u(0) 1.6 % low
-            // and not steady at nz = 64. The flux keeps rAtU.
+            // viscosity is capped (the free-surface faces) relaxes only by
+            // rAU/rAtU per corrector, vanishingly small there, and the layer
+            // never settles (doc/models.md, SIMPLEC). The flux keeps rAtU.
             U = HbyA
               + rAU*reconstruction.reconstruct((phig - p_rghEqn.flux())/rAtUf);
             U.correctBoundaryConditions();

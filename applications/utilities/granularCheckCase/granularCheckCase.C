@@ -33,15 +33,28 @@ Description
     The checks that need the mesh (the slope driving against the cyclic
     patch pairs) are made by granularInterFoam at start-up.
 
+    With -schema, it writes the input rules instead, as JSON (inputSchema):
+    every scalar entry these checks and the rheology library declare, with
+    its range, and every selection with its words. scripts/input-rules
+    generates the harness's caseSettings schema, the entries a restart may
+    change and the ranges of doc/parameters.md from it.
+
 Usage
     \verbatim
     granularCheckCase [-case dir]
+    granularCheckCase -schema FILE
     \endverbatim
+
+See also
+    Foam::granularInputChecks
+    Foam::inputSchema
 
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
 #include "granularInputChecks.H"
+#include "inputSchema.H"
+#include "OFstream.H"
 
 using namespace Foam;
 
@@ -56,8 +69,37 @@ int main(int argc, char *argv[])
     );
     argList::noParallel();
     argList::noFunctionObjects();
+    argList::addOption
+    (
+        "schema",
+        "file",
+        "Write the input rules as JSON to the file (- for the standard"
+        " output) and check no case"
+    );
 
     #include "setRootCase.H"
+
+    fileName schemaFile;
+    if (args.readIfPresent("schema", schemaFile))
+    {
+        const inputSchema rules;
+        if (schemaFile == "-")
+        {
+            rules.write(Info());
+        }
+        else
+        {
+            OFstream os(schemaFile);
+            if (!os.good())
+            {
+                FatalErrorInFunction
+                    << "Cannot write the input rules to " << schemaFile
+                    << exit(FatalError);
+            }
+            rules.write(os);
+        }
+        return 0;
+    }
 
     const fileName caseDir(args.rootPath()/args.globalCaseName());
 

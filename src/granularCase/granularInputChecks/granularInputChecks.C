@@ -452,32 +452,147 @@ Foam::dictionary Foam::granularInputChecks::readCaseFile
 }
 
 
-void Foam::granularInputChecks::checkControlDict(const dictionary& dict)
+const Foam::granularInput::coefficientList&
+Foam::granularInputChecks::controlDictEntries()
 {
+    using granularInput::range;
+
     // A time step below 1e-9 s would take more steps than a run can make,
     // and 0 divides by zero in Time::adjustDeltaT
-    const granularInput::range step(1e-9, true, 1e3, true);
+    const range step(range::between(1e-9, 1e3, true, true));
+    const range courant(range::between(0, 2, false, true));
 
-    granularInput::get(dict, "deltaT", dimTime, "initial time step", step);
-    granularInput::getOrDefault
-    (
-        dict, "maxDeltaT", dimTime, "largest time step", step, 1
-    );
+    static const granularInput::coefficientList list
+    ({
+        {"deltaT", dimTime, "initial time step", step},
+        {"maxDeltaT", dimTime, "largest time step", step},
+        {"maxCo", dimless, "largest Courant number", courant},
+        {
+            "maxAlphaCo", dimless, "largest Courant number of the interface",
+            courant
+        },
+        {
+            "endTime", dimTime, "end time of the run",
+            range::between(0, 1e6, false, true)
+        },
+        {
+            "writeInterval", dimTime, "time between writes",
+            range::between(0, 1e6, false, true)
+        }
+    });
+    return list;
+}
 
-    const granularInput::range courant(0, false, 2, true);
-    granularInput::getOrDefault
+
+const Foam::granularInput::coefficientList&
+Foam::granularInputChecks::controlDictStepEntries()
+{
+    static const granularInput::coefficientList list
+    ({
+        {
+            "writeInterval", dimless,
+            "time steps between writes, its integer part counted",
+            granularInput::range::between(1, 1e6, true, true)
+        }
+    });
+    return list;
+}
+
+
+const Foam::granularInput::coefficientList&
+Foam::granularInputChecks::functionEntries()
+{
+    const granularInput::range times
     (
-        dict, "maxCo", dimless, "largest Courant number", courant, 1
+        granularInput::range::between(0, 1e6, false, true)
     );
-    granularInput::get
-    (
-        dict, "maxAlphaCo", dimless,
-        "largest Courant number of the interface", courant
-    );
+    static const granularInput::coefficientList list
+    ({
+        {"writeInterval", dimTime, "time between writes of", times},
+        {"executeInterval", dimTime, "time between executes of", times}
+    });
+    return list;
+}
+
+
+const Foam::stringList& Foam::granularInputChecks::restartSafeEntries()
+{
+    // What a restart re-reads and the solution does not depend on beyond
+    // the linear solvers' tolerance: when the run stops and writes, and the
+    // limits of its time step
+    static const stringList names
+    ({
+        "endTime", "writeInterval", "maxCo", "maxAlphaCo", "maxDeltaT",
+        "functions/<name>/writeInterval"
+    });
+    return names;
+}
+
+
+const Foam::granularInput::coefficientList&
+Foam::granularInputChecks::phaseEntries()
+{
+    using granularInput::range;
+    static const granularInput::coefficientList list
+    ({
+        {
+            "rho", dimDensity, "density of phase",
+            range::between(0, 1e5, false, true)
+        },
+        // Water 1e-6, air 1.5e-5, glycerol 1e-3: a viscosity far above these
+        // has no meaning for the ambient fluid and overflows the momentum
+        // matrix
+        {
+            "nu", dimViscosity, "kinematic viscosity of phase",
+            range::between(0, 1, false, true)
+        }
+    });
+    return list;
+}
+
+
+const Foam::granularInput::coefficientList&
+Foam::granularInputChecks::transportEntries()
+{
+    // Water 0.07 N/m, liquid metals up to about 2 N/m; 1e300 overflows the
+    // interface force
+    static const granularInput::coefficientList list
+    ({
+        {
+            "sigma", dimensionSet(1, 0, -2, 0, 0), "surface tension",
+            granularInput::range::between(0, 10, true, true)
+        }
+    });
+    return list;
+}
+
+
+const Foam::granularInput::coefficientList&
+Foam::granularInputChecks::gravityEntries()
+{
+    static const granularInput::coefficientList list
+    ({
+        {
+            "value", dimAcceleration,
+            "magnitude of the gravitational acceleration",
+            granularInput::range::between(0, 1e3, false, true)
+        }
+    });
+    return list;
+}
+
+
+void Foam::granularInputChecks::checkControlDict(const dictionary& dict)
+{
+    const granularInput::coefficientList& entries = controlDictEntries();
+
+    entries.get(dict, "deltaT");
+    entries.getOrDefault(dict, "maxDeltaT", 1);
+    entries.getOrDefault(dict, "maxCo", 1);
+    entries.get(dict, "maxAlphaCo");
 
     // Time reads endTime only with stopAt endTime, where it is mandatory;
     // without stopAt an absent endTime is 0
-    const granularInput::range endTimes(0, false, 1e6, true);
     if (dict.found("stopAt", keyType::LITERAL))
     {
         if
@@ -489,18 +604,12 @@ void Foam::granularInputChecks::checkControlDict(const dictionary& dict)
             ) == "endTime"
         )
         {
-            granularInput::get
-            (
-                dict, "endTime", dimTime, "end time of the run", endTimes
-            );
+            entries.get(dict, "endTime");
         }
     }
     else
     {
-        granularInput::getOrDefault
-        (
-            dict, "endTime", dimTime, "end time of the run", endTimes, 0
-        );
+        entries.getOrDefault(dict, "endTime", 0);
     }
 
     // writeInterval counts time steps with writeControl timeStep (Time
@@ -522,23 +631,10 @@ void Foam::granularInputChecks::checkControlDict(const dictionary& dict)
       : "writeInterval"
     );
 
-    if (everySteps)
-    {
-        granularInput::get
-        (
-            dict, intervalKey, dimless,
-            "time steps between writes, its integer part counted",
-            granularInput::range(1, true, 1e6, true)
-        );
-    }
-    else
-    {
-        granularInput::get
-        (
-            dict, intervalKey, dimTime, "time between writes",
-            granularInput::range(0, false, 1e6, true)
-        );
-    }
+    (everySteps ? controlDictStepEntries() : entries).getAs
+    (
+        dict, "writeInterval", intervalKey
+    );
 
     getLabelOrDefault
     (
@@ -848,11 +944,7 @@ Foam::word Foam::granularInputChecks::checkTransportProperties
         }
         const dictionary& phaseDict = dict.subDict(phase);
 
-        granularInput::get
-        (
-            phaseDict, "rho", dimDensity, "density of phase " + phase,
-            granularInput::range(0, false, 1e5, true)
-        );
+        phaseEntries().get(phaseDict, "rho", phase);
 
         // OpenFOAM's message on an unknown model names the word, not the
         // keyword or the file
@@ -868,29 +960,15 @@ Foam::word Foam::granularInputChecks::checkTransportProperties
 
         if (model == "Newtonian")
         {
-            // Water 1e-6, air 1.5e-5, glycerol 1e-3: a viscosity far above
-            // these has no meaning for the ambient fluid and overflows
-            // the momentum matrix
-            granularInput::get
-            (
-                phaseDict, "nu", dimViscosity,
-                "kinematic viscosity of phase " + phase,
-                granularInput::range(0, false, 1, true)
-            );
+            phaseEntries().get(phaseDict, "nu", phase);
         }
     }
 
-    // A constant surface tension (a sub-dictionary selects a model): water
-    // 0.07 N/m, liquid metals up to about 2 N/m; 1e300 overflows the
-    // interface force
+    // A constant surface tension (a sub-dictionary selects a model)
     const entry* sigma = dict.findEntry("sigma", keyType::LITERAL);
     if (sigma && !sigma->isDict())
     {
-        granularInput::get
-        (
-            dict, "sigma", dimensionSet(1, 0, -2, 0, 0), "surface tension",
-            granularInput::range(0, true, 10, true)
-        );
+        transportEntries().get(dict, "sigma");
     }
 
     return "alpha." + phases[0];
@@ -900,20 +978,23 @@ Foam::word Foam::granularInputChecks::checkTransportProperties
 void Foam::granularInputChecks::checkGravity(const dictionary& gDict)
 {
     const vector g(getVector(gDict, "value", "gravitational acceleration"));
+    const granularInput::range& allowed =
+        gravityEntries().lookup("value").allowed;
 
     // The components first: mag() of a vector with components near the
     // overflow limit would overflow
+    const scalar largest = cmptMax(cmptMag(g));
     if
     (
-        !(cmptMax(cmptMag(g)) > 0 && cmptMax(cmptMag(g)) <= 1e3)
-     || !(mag(g) <= 1e3)
+        !(largest > 0 && largest <= allowed.hi())
+     || !allowed.contains(mag(g))
     )
     {
         granularInput::fail
         (
             gDict, "value",
             "keyword 'value' (gravitational acceleration, m/s2) must have"
-            " a magnitude in (0, 1e3], got " + text(g)
+            " a magnitude in " + allowed.str() + ", got " + text(g)
         );
     }
 }

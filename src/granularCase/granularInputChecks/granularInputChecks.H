@@ -106,6 +106,8 @@ SourceFiles
 #include "dimensionSet.H"
 #include "fileNameList.H"
 #include "wordList.H"
+#include "stringList.H"
+#include "coefficientList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -234,6 +236,35 @@ public:
             const word& key,
             const string& meaning
         );
+
+
+    // Declarations of the scalar entries checked here: keyword, meaning,
+    // dimensions, allowed range (also written by granularCheckCase -schema)
+
+        //- system/controlDict: deltaT, maxDeltaT, maxCo, maxAlphaCo,
+        //  endTime, writeInterval (a time)
+        static const granularInput::coefficientList& controlDictEntries();
+
+        //- system/controlDict's writeInterval with writeControl timeStep
+        static const granularInput::coefficientList& controlDictStepEntries();
+
+        //- A function object's writeInterval and executeInterval with the
+        //  run-time controls (runTime, adjustableRunTime, clockTime, ...)
+        static const granularInput::coefficientList& functionEntries();
+
+        //- The entries of system/controlDict a restart may change (a
+        //  function object's writeInterval as functions/<name>/writeInterval)
+        static const stringList& restartSafeEntries();
+
+        //- constant/transportProperties: each phase's rho and (Newtonian)
+        //  nu
+        static const granularInput::coefficientList& phaseEntries();
+
+        //- constant/transportProperties: a constant sigma
+        static const granularInput::coefficientList& transportEntries();
+
+        //- constant/g: the magnitude of value
+        static const granularInput::coefficientList& gravityEntries();
 
 
     // Checks of the case files

@@ -314,12 +314,7 @@ void Foam::granularInputChecks::checkFunctions(const dictionary& controlDict)
              || control == "cpuTime"
             )
             {
-                granularInput::get
-                (
-                    fo, intervalKey, dimTime,
-                    "time between " + prefix + "s of " + name,
-                    granularInput::range(0, false, 1e6, true)
-                );
+                functionEntries().get(fo, intervalKey, name);
             }
         }
 

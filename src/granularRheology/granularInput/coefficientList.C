@@ -83,6 +83,17 @@ Foam::granularInput::coefficientList::lookup(const word& key) const
 }
 
 
+Foam::granularInput::range
+Foam::granularInput::coefficientList::allowedIn
+(
+    const dictionary& dict,
+    const declaration& c
+) const
+{
+    return c.above.empty() ? c.allowed : c.allowed.raisedTo(get(dict, c.above));
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::wordList Foam::granularInput::coefficientList::names() const
@@ -118,12 +129,54 @@ Foam::scalar Foam::granularInput::coefficientList::get
 {
     const declaration& c = lookup(key);
 
-    const range allowed
-    (
-        c.above.empty() ? c.allowed : c.allowed.raisedTo(get(dict, c.above))
-    );
+    const range allowed(allowedIn(dict, c));
 
     return granularInput::get(dict, c.name, c.dims, c.meaning, allowed);
+}
+
+
+Foam::scalar Foam::granularInput::coefficientList::get
+(
+    const dictionary& dict,
+    const word& key,
+    const string& of
+) const
+{
+    const declaration& c = lookup(key);
+    return granularInput::get
+    (
+        dict, c.name, c.dims, c.meaning + " " + of, c.allowed
+    );
+}
+
+
+Foam::scalar Foam::granularInput::coefficientList::getOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+) const
+{
+    const declaration& c = lookup(key);
+
+    const range allowed(allowedIn(dict, c));
+
+    return granularInput::getOrDefault
+    (
+        dict, c.name, c.dims, c.meaning, allowed, deflt
+    );
+}
+
+
+Foam::scalar Foam::granularInput::coefficientList::getAs
+(
+    const dictionary& dict,
+    const word& key,
+    const word& entryKey
+) const
+{
+    const declaration& c = lookup(key);
+    return granularInput::get(dict, entryKey, c.dims, c.meaning, c.allowed);
 }
 
 

@@ -108,13 +108,13 @@ private:
 
     // Private Member Functions
 
-        //- The declaration of key; a FatalError (a defect of the model, not
-        //  of the input) if there is none
-        const declaration& lookup(const word& key) const;
-
         //- A coefficient bounded by one not declared is a defect of the
         //  model: a FatalError
         void checkBounds() const;
+
+        //- The range of c in dict: its lower end raised to the value of the
+        //  coefficient named in 'above' (read, and checked, first)
+        range allowedIn(const dictionary& dict, const declaration& c) const;
 
 
 public:
@@ -139,13 +139,50 @@ public:
         //- The keywords, in the order of declaration
         wordList names() const;
 
+        //- The declarations, in their order
+        const std::vector<declaration>& declarations() const
+        {
+            return list_;
+        }
+
         //- The declaration of key, nullptr if there is none
         const declaration* find(const word& key) const;
+
+        //- The declaration of key; a FatalError (a defect of the model, not
+        //  of the input) if there is none
+        const declaration& lookup(const word& key) const;
 
         //- The value of the mandatory coefficient key of dict, read with
         //  granularInput::get and its declaration (a coefficient named in
         //  'above' is read first, likewise)
         scalar get(const dictionary& dict, const word& key) const;
+
+        //- As get(), with the meaning completed by of (the declaration's
+        //  "density of phase", of "air")
+        scalar get
+        (
+            const dictionary& dict,
+            const word& key,
+            const string& of
+        ) const;
+
+        //- The value of the optional coefficient key of dict, deflt where
+        //  it is absent, checked as get() checks it
+        scalar getOrDefault
+        (
+            const dictionary& dict,
+            const word& key,
+            const scalar deflt
+        ) const;
+
+        //- The value of the entry entryKey of dict held to the declaration
+        //  of key (an older name of the keyword OpenFOAM still reads)
+        scalar getAs
+        (
+            const dictionary& dict,
+            const word& key,
+            const word& entryKey
+        ) const;
 
         //- Check, as get() would, the value of each keyword of keys that is
         //  declared here and present in dict, for the model named reader

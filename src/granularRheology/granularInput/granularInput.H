@@ -92,6 +92,11 @@ public:
         return range(lo > lo_ ? lo : lo_, loClosed_, hi_, hiClosed_);
     }
 
+    scalar lo() const { return lo_; }
+    scalar hi() const { return hi_; }
+    bool loClosed() const { return loClosed_; }
+    bool hiClosed() const { return hiClosed_; }
+
     bool contains(const scalar x) const
     {
         return

@@ -365,44 +365,14 @@ void Foam::granularRheology::readShared
     checkUnselected<regularisation>(dict, regType, unused_);
     checkUnselected<granularRheology>(dict, modelType, unused_);
 
-    d_ = get
-    (
-        dict, "d", dimLength, "grain diameter",
-        range::between(0, 1, false, true)
-    );
-    rhoS_ = get
-    (
-        dict, "rhoS", dimDensity, "grain material density",
-        range::between(0, 1e5, false, true)
-    );
-    phi_ = get
-    (
-        dict, "phi", dimless, "solid volume fraction",
-        range::between(0, 1, false, true)
-    );
-    // 0 is allowed: OpenFOAM reads 1e-300 and below as 0, and I is bounded
-    // for a vanishing floor (IMax)
-    pMin_ = get
-    (
-        dict, "pMin", dimPressure, "grain pressure floor",
-        range::between(0, 1e6, true, true)
-    );
-    etaMax_ = get
-    (
-        dict, "etaMax", dimPressure*dimTime, "viscosity cap",
-        range::between(0, 1e12, false, true)
-    );
-    rhoAmbient_ = getOrDefault
-    (
-        dict, "rhoAmbient", dimDensity, "density of the ambient fluid",
-        range::between(0, 1e5, true, true), rhoAmbientDefault_
-    );
-    pAmbient_ = getOrDefault
-    (
-        dict, "pAmbient", dimPressure,
-        "ambient pressure at the reference height",
-        range::between(-1e9, 1e9, true, true), 0
-    );
+    const coefficientList& own = commonCoefficients();
+    d_ = own.get(dict, "d");
+    rhoS_ = own.get(dict, "rhoS");
+    phi_ = own.get(dict, "phi");
+    pMin_ = own.get(dict, "pMin");
+    etaMax_ = own.get(dict, "etaMax");
+    rhoAmbient_ = own.getOrDefault(dict, "rhoAmbient", rhoAmbientDefault_);
+    pAmbient_ = own.getOrDefault(dict, "pAmbient", 0);
     pName_ = dict.getOrDefault<word>("p", "p");
     ghName_ = dict.getOrDefault<word>("gh", "gh");
 
@@ -429,11 +399,11 @@ void Foam::granularRheology::rheologyKeywords
     (
         modelType, allowed, tolerated
     );
-    const HashTable<wordList>& options = optionsTable();
+    const HashTable<HashTable<wordList>>& options = optionsTable();
     for (const word& name : options.sortedToc())
     {
         DynamicList<word>& list = (name == modelType ? allowed : tolerated);
-        for (const word& key : options[name])
+        for (const word& key : options[name].sortedToc())
         {
             if (!list.found(key))
             {
@@ -549,11 +519,12 @@ Foam::autoPtr<Foam::granularRheology> Foam::granularRheology::New
 }
 
 
-Foam::HashTable<Foam::wordList>& Foam::granularRheology::optionsTable()
+Foam::HashTable<Foam::HashTable<Foam::wordList>>&
+Foam::granularRheology::optionsTable()
 {
     // Constructed on first use: the rheologies register from their own
     // static initialisers, in any order
-    static HashTable<wordList> table;
+    static HashTable<HashTable<wordList>> table;
     return table;
 }
 
@@ -562,6 +533,45 @@ Foam::HashTable<Foam::wordList>& Foam::granularRheology::solvedFieldsTable()
 {
     static HashTable<wordList> table;
     return table;
+}
+
+
+const Foam::granularInput::coefficientList&
+Foam::granularRheology::commonCoefficients()
+{
+    using granularInput::range;
+    static const granularInput::coefficientList list
+    ({
+        {"d", dimLength, "grain diameter", range::between(0, 1, false, true)},
+        {
+            "rhoS", dimDensity, "grain material density",
+            range::between(0, 1e5, false, true)
+        },
+        {
+            "phi", dimless, "solid volume fraction",
+            range::between(0, 1, false, true)
+        },
+        // 0 is allowed: OpenFOAM reads 1e-300 and below as 0, and I is
+        // bounded for a vanishing floor (IMax)
+        {
+            "pMin", dimPressure, "grain pressure floor",
+            range::between(0, 1e6, true, true)
+        },
+        {
+            "etaMax", dimPressure*dimTime, "viscosity cap",
+            range::between(0, 1e12, false, true)
+        },
+        {
+            "rhoAmbient", dimDensity, "density of the ambient fluid",
+            range::between(0, 1e5, true, true)
+        },
+        {
+            "pAmbient", dimPressure,
+            "ambient pressure at the reference height",
+            range::between(-1e9, 1e9, true, true)
+        }
+    });
+    return list;
 }
 
 
@@ -792,11 +802,10 @@ const Foam::granularRheology& Foam::granularRheology::lookup
 
 Foam::wordList Foam::granularRheology::keywords()
 {
-    return wordList
-    ({
-        "rheology", "frictionLaw", "regularisation", "d", "rhoS", "phi",
-        "pMin", "etaMax", "rhoAmbient", "pAmbient", "p", "gh", "writeFields"
-    });
+    DynamicList<word> names({"rheology", "frictionLaw", "regularisation"});
+    names.append(commonCoefficients().names());
+    names.append(wordList({"p", "gh", "writeFields"}));
+    return wordList(std::move(names));
 }
 
 

@@ -419,12 +419,17 @@ public:
         static wordList keywords();
 
         //- The word keywords of each rheology (beside its coefficients),
-        //  registered by the rheologies' source files
-        static HashTable<wordList>& optionsTable();
+        //  each with its allowed words, registered by the rheologies'
+        //  source files
+        static HashTable<HashTable<wordList>>& optionsTable();
 
         //- The fields whose matrices each rheology solves (the entries
         //  system/fvSolution must give it), registered likewise
         static HashTable<wordList>& solvedFieldsTable();
+
+        //- The scalar coefficients every rheology reads (the grains, the
+        //  regularisation's floor and cap, the ambient fluid)
+        static const granularInput::coefficientList& commonCoefficients();
 
         //- The scalar coefficients of each rheology, registered by the
         //  rheologies' source files (granularInput::addCoefficients)

@@ -115,9 +115,9 @@ public:
         static const granularInput::coefficientList& coefficients();
 
         //- No word keywords
-        static wordList options()
+        static HashTable<wordList> options()
         {
-            return wordList();
+            return HashTable<wordList>();
         }
 
         //- No matrix of its own

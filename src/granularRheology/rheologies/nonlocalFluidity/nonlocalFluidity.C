@@ -19,12 +19,23 @@ License
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-// Before the registration below, which reads it (one translation unit:
+// Before the registration below, which reads them (one translation unit:
 // static objects are constructed in the order of their definitions)
 const Foam::word Foam::granularRheologies::nonlocalFluidity::fieldName
 (
     "fluidity"
 );
+
+
+const Foam::Enum
+<
+    Foam::granularRheologies::nonlocalFluidity::localFluidityType
+>
+Foam::granularRheologies::nonlocalFluidity::localFluidityTypeNames
+({
+    { localFluidityType::linear, "linear" },
+    { localFluidityType::JopPouliquen, "JopPouliquen" },
+});
 
 
 namespace Foam
@@ -43,17 +54,6 @@ namespace granularRheologies
         addNonlocalFluidityDeclarations;
 }
 }
-
-
-const Foam::Enum
-<
-    Foam::granularRheologies::nonlocalFluidity::localFluidityType
->
-Foam::granularRheologies::nonlocalFluidity::localFluidityTypeNames
-({
-    { localFluidityType::linear, "linear" },
-    { localFluidityType::JopPouliquen, "JopPouliquen" },
-});
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -406,7 +406,7 @@ void Foam::granularRheologies::nonlocalFluidity::readModel
     if (dict.isDict(typeName + "Coeffs"))
     {
         wordList names(coefficients().names());
-        names.append(options());
+        names.append(options().sortedToc());
         granularInput::checkKeywords(coeffs, names);
     }
 
@@ -532,9 +532,12 @@ Foam::granularRheologies::nonlocalFluidity::coefficients()
 }
 
 
-Foam::wordList Foam::granularRheologies::nonlocalFluidity::options()
+Foam::HashTable<Foam::wordList>
+Foam::granularRheologies::nonlocalFluidity::options()
 {
-    return wordList({"localFluidity"});
+    HashTable<wordList> table;
+    table.set("localFluidity", localFluidityTypeNames.sortedToc());
+    return table;
 }
 
 

@@ -289,8 +289,8 @@ public:
         //- The coefficients A and t0: keyword, meaning, dimensions, range
         static const granularInput::coefficientList& coefficients();
 
-        //- The word keywords: localFluidity
-        static wordList options();
+        //- The word keywords, each with its allowed words: localFluidity
+        static HashTable<wordList> options();
 
         //- The fluidity's solver entries: fluidity and fluidityFinal
         static wordList solvedFields();

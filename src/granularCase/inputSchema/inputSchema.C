@@ -1,0 +1,281 @@
+/*---------------------------------------------------------------------------*\
+  granularInterFoam: mu(I) rheology for dense granular flows on OpenFOAM
+-------------------------------------------------------------------------------
+License
+    This file is part of granularInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM itself.
+
+\*---------------------------------------------------------------------------*/
+
+#include "inputSchema.H"
+#include "granularInputChecks.H"
+#include "granularRheology.H"
+#include "frictionLaw.H"
+#include "regularisation.H"
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- A bound as a JSON number: null for the unbounded ends of
+//  range::positive() and range::nonNegative()
+static std::string number(const scalar x)
+{
+    if (!std::isfinite(x) || mag(x) >= GREAT)
+    {
+        return "null";
+    }
+    std::ostringstream os;
+    os << std::setprecision(15) << x;
+    return os.str();
+}
+
+
+static std::string boolean(const bool b)
+{
+    return b ? "true" : "false";
+}
+
+
+static std::string words(const wordList& list)
+{
+    std::string text("[");
+    forAll(list, i)
+    {
+        text += (i ? ", " : "") + inputSchema::quoted(list[i]);
+    }
+    return text + "]";
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::string Foam::inputSchema::quoted(const std::string& text)
+{
+    std::string out("\"");
+    for (const char c : text)
+    {
+        switch (c)
+        {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\n': out += "\\n"; break;
+            case '\t': out += "\\t"; break;
+            default: out += c;
+        }
+    }
+    return out + "\"";
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::inputSchema::add
+(
+    const granularInput::coefficientList& list,
+    const fileName& file,
+    const string& path,
+    const word& readBy,
+    const string& condition,
+    const stringList& restartSafe
+)
+{
+    for (const auto& c : list.declarations())
+    {
+        std::string dims("[");
+        for (int i = 0; i < dimensionSet::nDimensions; ++i)
+        {
+            dims += (i ? ", " : "") + number(c.dims[i]);
+        }
+        dims += "]";
+
+        std::string entry
+        (
+            "{\"file\": " + quoted(file)
+          + ", \"path\": " + quoted(path + c.name)
+          + ", \"readBy\": " + quoted(readBy)
+          + ", \"meaning\": " + quoted(c.meaning)
+          + ", \"dimensions\": " + dims
+          + ", \"low\": " + number(c.allowed.lo())
+          + ", \"high\": " + number(c.allowed.hi())
+          + ", \"lowClosed\": " + boolean(c.allowed.loClosed())
+          + ", \"highClosed\": " + boolean(c.allowed.hiClosed())
+          + ", \"above\": " + (c.above.empty() ? "null" : quoted(c.above))
+          + ", \"condition\": "
+          + (condition.empty() ? "null" : quoted(condition))
+          + ", \"restartSafe\": "
+          + boolean(restartSafe.found(string(path + c.name)))
+          + "}"
+        );
+        entries_.append(entry);
+    }
+}
+
+
+void Foam::inputSchema::addSelection
+(
+    const fileName& file,
+    const string& path,
+    const word& keyword,
+    const word& readBy,
+    const wordList& choices,
+    const word& deflt
+)
+{
+    selections_.append
+    (
+        "{\"file\": " + quoted(file)
+      + ", \"path\": " + quoted(path + keyword)
+      + ", \"readBy\": " + quoted(readBy)
+      + ", \"choices\": " + words(choices)
+      + ", \"default\": " + (deflt.empty() ? "null" : quoted(deflt))
+      + "}"
+    );
+}
+
+
+void Foam::inputSchema::addFamily
+(
+    const HashTable<granularInput::coefficientList>& table,
+    const fileName& file,
+    const string& path,
+    const granularInput::coefficientList& shared
+)
+{
+    for (const word& name : table.sortedToc())
+    {
+        granularInput::coefficientList own;
+        for (const auto& c : table[name].declarations())
+        {
+            if (!shared.find(c.name))
+            {
+                own = granularInput::coefficientList(own, {c});
+            }
+        }
+        add(own, file, path, name);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::inputSchema::inputSchema()
+{
+    const fileName controlDict("system/controlDict");
+    const fileName transport("constant/transportProperties");
+    const string rheologyPath("<grains>/muICoeffs/");
+    const stringList& restartSafe =
+        granularInputChecks::restartSafeEntries();
+
+    add
+    (
+        granularInputChecks::controlDictEntries(), controlDict, "",
+        "granularInterFoam", "", restartSafe
+    );
+    add
+    (
+        granularInputChecks::controlDictStepEntries(), controlDict, "",
+        "granularInterFoam", "writeControl timeStep", restartSafe
+    );
+    add
+    (
+        granularInputChecks::functionEntries(), controlDict,
+        "functions/<name>/", "granularInterFoam",
+        "writeControl or executeControl runTime, adjustableRunTime,"
+        " clockTime or cpuTime", restartSafe
+    );
+    add
+    (
+        granularInputChecks::phaseEntries(), transport, "<phase>/",
+        "granularInterFoam"
+    );
+    add
+    (
+        granularInputChecks::transportEntries(), transport, "",
+        "granularInterFoam"
+    );
+    add
+    (
+        granularInputChecks::gravityEntries(), "constant/g", "",
+        "granularInterFoam", "the magnitude of the vector"
+    );
+
+    add
+    (
+        granularRheology::commonCoefficients(), transport, rheologyPath,
+        "granularRheology"
+    );
+    add
+    (
+        frictionLaw::sharedCoefficients(), transport, rheologyPath,
+        "frictionLaw"
+    );
+    addFamily
+    (
+        frictionLaw::coefficientsTable(), transport, rheologyPath,
+        frictionLaw::sharedCoefficients()
+    );
+    addFamily(regularisation::coefficientsTable(), transport, rheologyPath);
+    addFamily(granularRheology::coefficientsTable(), transport, rheologyPath);
+
+    addSelection
+    (
+        transport, rheologyPath, "rheology", "granularRheology",
+        granularRheology::dictionaryConstructorTablePtr_->sortedToc(),
+        granularRheology::defaultRheology
+    );
+    addSelection
+    (
+        transport, rheologyPath, "frictionLaw", "granularRheology",
+        frictionLaw::dictionaryConstructorTablePtr_->sortedToc()
+    );
+    addSelection
+    (
+        transport, rheologyPath, "regularisation", "granularRheology",
+        regularisation::dictionaryConstructorTablePtr_->sortedToc()
+    );
+    const HashTable<HashTable<wordList>>& options =
+        granularRheology::optionsTable();
+    for (const word& model : options.sortedToc())
+    {
+        for (const word& keyword : options[model].sortedToc())
+        {
+            addSelection
+            (
+                transport, rheologyPath, keyword, model,
+                options[model][keyword]
+            );
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::inputSchema::write(Ostream& os) const
+{
+    const auto list = [&os](const char* name, const DynamicList<string>& items)
+    {
+        os  << "  " << quoted(name).c_str() << ": [";
+        forAll(items, i)
+        {
+            os  << (i ? "," : "") << "\n    " << items[i].c_str();
+        }
+        os  << "\n  ]";
+    };
+
+    os  << "{\n  \"generator\": \"granularCheckCase -schema\",\n";
+    list("entries", entries_);
+    os  << ",\n";
+    list("selections", selections_);
+    os  << "\n}\n";
+}
+
+
+// ************************************************************************* //
