@@ -64,6 +64,10 @@ def _run_both(tutorial, axis_as_wall: bool) -> dict[str, Path]:
         set_entry(case, "constant/granularProperties", "momentumResidual", "equation")
         set_entry(case, "system/fvSolution", "solvers.UFinal",
                   "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }")
+        if solver == "interFoam":
+            # The diagnostics granularInterFoam runs itself, from controlDict
+            set_entry(case, "system/controlDict", "functions.granularDiagnostics",
+                      '{ type granularDiagnostics; libs ("libgranularCase.so"); }')
         run([solver], cwd=case)
         cases[solver] = case / "0.005"
     return cases
@@ -83,6 +87,27 @@ def _relative_differences(cases: dict[str, Path]) -> dict[str, float]:
     return out
 
 
+def _same_diagnostics(cases: dict[str, Path]) -> None:
+    """The granularDiagnostics function object run from interFoam's controlDict gives
+    what granularInterFoam's own gives: a row per step with the same volume and kinetic
+    energy, and the same wallShearStress on the base (written after the step there,
+    before it in granularInterFoam) to 1e-8 of its largest value."""
+    series = {solver: foamio.read_time_series(path.parent, "granularDiagnostics",
+                                              "granularDiagnostics.dat")
+              for solver, path in cases.items()}
+    a, b = series["granularInterFoam"], series["interFoam"]
+    assert len(a) == len(b) == 20, (len(a), len(b))
+    for column in ("volume", "kineticEnergy"):
+        x, y = a[column].to_numpy(), b[column].to_numpy()
+        assert np.max(np.abs(x - y)) <= 1e-8 * np.max(np.abs(x)), column
+    tau = {solver: foamio.read_patch_field(path / "wallShearStress", "base")
+           for solver, path in cases.items()}
+    scale = np.max(np.linalg.norm(tau["granularInterFoam"], axis=1))
+    assert scale > 1e-3, "no shear on the base: the test lost its point"
+    difference = np.max(np.linalg.norm(tau["granularInterFoam"] - tau["interFoam"], axis=1))
+    assert difference <= 1e-8 * scale, difference / scale
+
+
 def test_same_rheology_as_interFoam_with_adapter(tutorial) -> None:
     """granularInterFoam and stock interFoam + the muI viscosityModel solve the same equations.
 
@@ -93,10 +118,13 @@ def test_same_rheology_as_interFoam_with_adapter(tutorial) -> None:
     mu(I) 3.8e-5, I 5.6e-5, U 6.8e-5, and eta 3.5e-3 where the shear rate nearly
     vanishes; the same with the code before the collapse became a symmetric half pile): a
     difference of the two solvers' treatment of a symmetryPlane not found yet, bounded
-    here at 1e-3 (1e-2 for eta).
+    here at 1e-3 (1e-2 for eta). The diagnostics function object gives both the same
+    series and wall shear stress (_same_diagnostics).
     """
-    walls = _relative_differences(_run_both(tutorial, axis_as_wall=True))
+    cases = _run_both(tutorial, axis_as_wall=True)
+    walls = _relative_differences(cases)
     assert all(d <= 1e-8 for d in walls.values()), walls
+    _same_diagnostics(cases)
     symmetric = _relative_differences(_run_both(tutorial, axis_as_wall=False))
     assert all(d <= (1e-2 if field == "eta" else 1e-3) for field, d in symmetric.items()), \
         symmetric

@@ -47,12 +47,15 @@ Description
       after a restart (writeTimeStep).
     - A restart takes the latest complete time, the incomplete ones moved
       aside (restartTimes); every write is checked and recorded (writeGuard).
-    - Every step: the granular volume, kinetic energy, max |U| and the
-      rheology's statistics on the log and in postProcessing/
-      granularDiagnostics/<startTime>/granularDiagnostics.dat, the granular
-      volume flux of every open patch in patchFluxes.dat, the Courant
-      numbers in courant.dat, and the field wallShearStress (-mu snGrad(U),
-      tangential) with the fields; progress lines (runProgress).
+    - Every step, before the fields are written: the granular volume,
+      kinetic energy, max |U| and the rheology's statistics on the log and
+      in postProcessing/granularDiagnostics/<startTime>/
+      granularDiagnostics.dat, the granular volume flux of every open patch
+      in patchFluxes.dat and the field wallShearStress (-mu snGrad(U),
+      tangential), written with the fields (granularDiagnostics, the
+      library's function object); a non-finite U or p stops the run before
+      the step is written; the Courant numbers in courant.dat; progress
+      lines (runProgress).
     - Start-up checks of every input (granularInputChecks, granularControls,
       slopeDriving), each bad value a FatalIOError naming the file and the
       keyword; granularCheckCase runs them without a mesh.
@@ -102,13 +105,6 @@ See also
 #include "CrankNicolsonDdtScheme.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
-#include "OFstream.H"
-#include "wallFvPatch.H"
-#include "wallPolyPatch.H"
-#include "symmetryPolyPatch.H"
-#include "symmetryPlanePolyPatch.H"
-#include "wedgePolyPatch.H"
-#include "emptyPolyPatch.H"
 #include "granularInput.H"
 #include "granularInputChecks.H"
 #include "granularControls.H"
@@ -118,7 +114,8 @@ See also
 #include "granularCourant.H"
 #include "restartTimes.H"
 #include "writeGuard.H"
-#include "seriesFile.H"
+#include "functionObject.H"
+#include "IStringStream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -161,7 +158,19 @@ int main(int argc, char *argv[])
     #include "createAlphaFluxes.H"
     #include "createGranularControls.H"
     #include "hydrostaticInitialisation.H"
-    #include "createGranularDiagnostics.H"
+
+    // The granular phase's diagnostics, every step before the fields are
+    // written (so that wallShearStress is the step's): the library's
+    // function object, run here rather than from controlDict
+    autoPtr<functionObject> diagnostics
+    (
+        functionObject::New
+        (
+            "granularDiagnostics",
+            runTime,
+            dictionary(IStringStream("type granularDiagnostics;")())
+        )
+    );
 
     const bool LTS = false;
 
@@ -223,7 +232,9 @@ int main(int argc, char *argv[])
             }
         }
 
-        #include "granularDiagnostics.H"
+        #include "checkFinite.H"
+
+        diagnostics->execute();
 
         writes.write();
 
