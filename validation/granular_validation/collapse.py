@@ -227,12 +227,10 @@ def read_run(case: str | Path) -> CollapseRun:
 
 def read_profiles(case: str | Path, name: str = "runOut") -> dict[float, tuple[np.ndarray, np.ndarray]]:
     """The h(x) profiles of a depositProfile function object over restarts: time [s] to
-    (bin centres x, thickness h) [m], a later run's lines replacing the earlier ones from
-    its start (the newer file of a second start from the same time:
-    :func:`foamio.restart_file`)."""
+    (bin centres x, thickness h) [m], each run's lines replacing the earlier ones over
+    its own time range, as :func:`foamio.join_restarts` joins series."""
     base = Path(case) / "postProcessing" / name
-    paths = [p for p in (foamio.restart_file(base / t, "profiles.dat")
-                         for t in foamio.time_dirs(base)) if p is not None]
+    paths = foamio.restart_files(base, "profiles.dat")
     if not paths:
         raise foamio.FoamOutputError(f"{base}: no profiles.dat in any time folder")
     profiles: dict[float, tuple[np.ndarray, np.ndarray]] = {}
@@ -246,9 +244,10 @@ def read_profiles(case: str | Path, name: str = "runOut") -> dict[float, tuple[n
             continue
         if rows.shape[1] != x.size + 1 or not np.isfinite(rows).all():
             raise foamio.FoamOutputError(f"{path}: truncated or non-finite profile lines")
-        start = float(rows[0, 0])
-        profiles = {t: p for t, p in profiles.items() if t < start}
+        start, end = float(rows[0, 0]), float(rows[-1, 0])
+        profiles = {t: p for t, p in profiles.items() if t < start or t > end}
         profiles.update({float(r[0]): (x, r[1:]) for r in rows})
+        profiles = dict(sorted(profiles.items()))
     if not profiles:
         raise foamio.FoamOutputError(f"{base}: no profile lines in {[str(p) for p in paths]}")
     return profiles

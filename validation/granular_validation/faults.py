@@ -55,7 +55,7 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
 import pandas as pd
@@ -655,6 +655,37 @@ class Campaign:
                  "message": t.message[-300:]} for t in self.trials]
         return pd.DataFrame(rows)
 
+    def to_csv(self, path: Path) -> None:
+        """The kills to ``path``, the trials to <stem>-trials.csv beside it, the seed and
+        the wall time to <stem>-campaign.csv."""
+        self.kill_table().to_csv(path, index=False)
+        self.trial_table().to_csv(_beside(path, "trials"), index=False)
+        pd.DataFrame([{"seed": self.seed, "wall_time": self.wall_time}]).to_csv(
+            _beside(path, "campaign"), index=False)
+
+    @classmethod
+    def read_csv(cls, path: Path) -> Campaign:
+        """The campaign :meth:`to_csv` wrote (differences and messages as it shortened
+        them)."""
+        summary = pd.read_csv(_beside(path, "campaign")).iloc[0]
+        kills = pd.read_csv(path, keep_default_na=False)
+        trials = pd.read_csv(_beside(path, "trials"), keep_default_na=False)
+        names = {f.name for f in fields(Kill)}
+        campaign = cls(seed=int(summary["seed"]), wall_time=float(summary["wall_time"]))
+        campaign.kills = [Kill(**{k: v for k, v in row.items() if k in names})
+                          for row in kills.to_dict("records")]
+        for row in trials.to_dict("records"):
+            differences = str(row.pop("differences"))
+            row = {k: v for k, v in row.items() if k in {f.name for f in fields(Trial)}}
+            campaign.trials.append(Trial(**{**row, "message": str(row["message"]),
+                                            "differences": [d for d in
+                                                            differences.split("; ") if d]}))
+        return campaign
+
+
+def _beside(path: Path, part: str) -> Path:
+    return path.with_name(f"{path.stem}-{part}.csv")
+
 
 def run_campaign(configs: Sequence[Config], kills: int, seed: int = DEFAULT_SEED,
                  kills_per_trial: tuple[int, int] = (3, 6), scratch: Path | None = None,
@@ -796,7 +827,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=DEFAULT_SEED)
     parser.add_argument("--configs", nargs="+", choices=sorted(CONFIGS), default=list(CONFIGS))
     parser.add_argument("--csv", type=Path, help="write the kills to this file (and the "
-                        "trials beside it, <stem>-trials.csv)")
+                        "trials and the campaign's seed and wall time beside it, "
+                        "<stem>-trials.csv, <stem>-campaign.csv: the reliability report "
+                        "takes them with --faults-csv)")
     parser.add_argument("--keep", type=Path, help="keep the cases in this folder")
     args = parser.parse_args(argv)
     if args.keep:
@@ -805,9 +838,7 @@ def main(argv: list[str] | None = None) -> int:
                             scratch=args.keep, keep=args.keep is not None,
                             progress=lambda line: print(line, flush=True))
     if args.csv:
-        campaign.kill_table().to_csv(args.csv, index=False)
-        campaign.trial_table().to_csv(args.csv.with_name(args.csv.stem + "-trials.csv"),
-                                      index=False)
+        campaign.to_csv(args.csv)
     for key, value in campaign.counts().items():
         print(f"{key}: {value}")
     return 0 if campaign.ok() else 1

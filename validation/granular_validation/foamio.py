@@ -481,37 +481,44 @@ def read_cell_counts(case: PathLike, names: Sequence[str]) -> dict[str, int]:
 
 
 def restart_file(folder: PathLike, file_name: str) -> Path | None:
-    """The function-object file ``file_name`` of one start-time folder, None if absent.
+    """The function-object file ``file_name`` of one start-time folder written last,
+    None if absent (:func:`restart_folder_files`)."""
+    files = restart_folder_files(folder, file_name)
+    return files[-1] if files else None
+
+
+def restart_folder_files(folder: PathLike, file_name: str) -> list[Path]:
+    """The function-object files ``file_name`` of one start-time folder, in the order
+    the runs wrote them.
 
     A run that restarts from a time whose folder already holds the file (an earlier run
     from the same time, killed before its next write) gets ``<stem>_<time><suffix>``
-    from OpenFOAM's writeFile (and the solver's own series, seriesFile): that newer file
-    is the one taken.
+    from OpenFOAM's writeFile (and the solver's own series, seriesFile) beside it.
     """
     folder = Path(folder)
-    plain = folder / file_name
     stem, suffix = Path(file_name).stem, Path(file_name).suffix
-    newer = folder / f"{stem}_{folder.name}{suffix}"
-    if newer.is_file():
-        return newer
-    return plain if plain.is_file() else None
+    return [p for p in (folder / file_name, folder / f"{stem}_{folder.name}{suffix}")
+            if p.is_file()]
 
 
 def restart_files(base: PathLike, file_name: str) -> list[Path]:
     """The files ``file_name`` of every start-time folder of ``base`` (a
-    ``postProcessing/<name>`` folder), in increasing start time (:func:`restart_file`)."""
+    ``postProcessing/<name>`` folder), in increasing start time and, in a folder, in the
+    order they were written (:func:`restart_folder_files`)."""
     base = Path(base)
-    return [p for p in (restart_file(base / t, file_name) for t in time_dirs(base))
-            if p is not None]
+    return [p for t in time_dirs(base) for p in restart_folder_files(base / t, file_name)]
 
 
 def join_restarts(frames: Sequence[tuple[Path, pd.DataFrame]]) -> pd.DataFrame:
     """One series from the series of successive runs (increasing start times), each the
-    path it came from and its frame (time first): where a later run overlaps an earlier
-    one, the earlier rows at or after the later run's first time are dropped (the later
-    run replaces them, as a restart does). Runs without rows (a crash at start-up)
-    contribute nothing. Raises :class:`FoamOutputError` if no run has rows, the columns
-    differ between runs, or times decrease."""
+    path it came from and its frame (time first): each run's rows replace the rows of
+    the runs before it over its own time range, from its first row to its last, and
+    the earlier rows outside that range are kept. A restart resumes from the latest
+    complete time, which may be earlier than a killed run's own start (its start time
+    folder damaged): that run's rows then lie inside a later run's range and the later
+    run's rows beyond them stay. Runs without rows (a crash at start-up) contribute
+    nothing. Raises :class:`FoamOutputError` if no run has rows, the columns differ
+    between runs, or times decrease."""
     read = [(p, f) for p, f in frames if not f.empty]
     if not read:
         raise FoamOutputError(f"no data rows in {[str(p) for p, _ in frames]}")
@@ -522,8 +529,9 @@ def join_restarts(frames: Sequence[tuple[Path, pd.DataFrame]]) -> pd.DataFrame:
         if list(frame.columns) != columns:
             raise FoamOutputError(f"{path}: columns {list(frame.columns)} differ from {columns} "
                                   f"in {first_path}")
-        start = frame[time].iloc[0]
-        result = pd.concat([result[result[time] < start], frame], ignore_index=True)
+        start, end = frame[time].iloc[0], frame[time].iloc[-1]
+        result = pd.concat([result[result[time] < start], frame, result[result[time] > end]],
+                           ignore_index=True)
     if (np.diff(result[time].to_numpy(dtype=float)) < 0).any():
         raise FoamOutputError(f"times decrease in {[str(p) for p, _ in read]}")
     return result.reset_index(drop=True)
@@ -532,9 +540,9 @@ def join_restarts(frames: Sequence[tuple[Path, pd.DataFrame]]) -> pd.DataFrame:
 def read_time_series(case: PathLike, function_object: str, file_name: str) -> pd.DataFrame:
     """Concatenate ``postProcessing/<function_object>/<startTime>/<file_name>`` over restarts.
 
-    Files are taken in increasing start time (in a folder, the newer file of a second
-    start from the same time: :func:`restart_file`) and joined by :func:`join_restarts`
-    (a later run replaces the earlier rows from its first time on). A last line without
+    Files are taken in increasing start time (in a folder, in the order they were
+    written: :func:`restart_folder_files`) and joined by :func:`join_restarts` (each run
+    replaces the earlier rows over its own time range). A last line without
     its newline is a row being written (a run killed while it wrote it, or one still
     running): it is left out. The time column is the first column.  Raises
     :class:`FoamOutputError` if no file exists, the columns differ between restarts, or

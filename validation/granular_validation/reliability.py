@@ -493,7 +493,7 @@ def write_report(path: Path, results: Sequence[CaseResult], machine: dict[str, s
     n_rejected = int((bad["result"] == "pass").sum())
     notes = [f"Regenerate with `{COMMAND}` from the repository root (options "
              "`--no-tutorials`, `--no-mutations`, `--mutations N`, `--seed S`, "
-             "`--no-faults`, `--kills N`, `--fault-seed S`; optional "
+             "`--no-faults`, `--kills N`, `--fault-seed S`, `--faults-csv FILE`; optional "
              "argument: the output file, default `validation/RELIABILITY.md`). It runs "
              f"`python -m pytest -q -p no:cacheprovider --junitxml=<tmp> {' '.join(TESTS)}` "
              "in `validation/` and reads the junit XML; it writes the report even when a "
@@ -563,6 +563,9 @@ def main(argv: list[str]) -> int:
                         help=f"kills that land in the fault injection (default {FAULT_KILLS})")
     parser.add_argument("--fault-seed", type=int, default=faults.DEFAULT_SEED,
                         help=f"seed of the fault injection (default {faults.DEFAULT_SEED})")
+    parser.add_argument("--faults-csv", type=Path, metavar="FILE",
+                        help="report the campaign scripts/fault-injection --csv FILE ran "
+                             "instead of running one")
     args = parser.parse_args(argv)
     out: Path = args.out
     machine = machine_info()
@@ -576,7 +579,12 @@ def main(argv: list[str]) -> int:
         results = parse_junit(junit.read_text())
         tutorials = None if args.no_tutorials else run_tutorials(Path(tmp))
     batch = None if args.no_mutations else run_mutations(args.mutations, args.seed)
-    campaign = None if args.no_faults else run_faults(args.kills, args.fault_seed)
+    if args.no_faults:
+        campaign = None
+    elif args.faults_csv:
+        campaign = faults.Campaign.read_csv(args.faults_csv)
+    else:
+        campaign = run_faults(args.kills, args.fault_seed)
     write_report(out, results, machine, wall_time, returncode, tutorials, batch, campaign)
     status = 0
     if campaign is not None:

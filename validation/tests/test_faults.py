@@ -246,6 +246,28 @@ def test_join_restarts_drops_the_overlap_and_a_cut_last_line(tmp_path: Path) -> 
     assert joined["Time"].tolist() == [0.1, 0.2, 0.3] and joined["v"].tolist() == [1, 2, 30]
 
 
+def test_join_restarts_keeps_a_later_run_that_started_earlier(tmp_path: Path) -> None:
+    """A run from 0.3 killed at 0.4 whose start time was then found damaged, so that the
+    next run resumed from 0.2 and ran to the end (the 2-rank collapse of the fault
+    campaign): the folders in time order are 0, 0.2, 0.3, yet the series is complete:
+    the run from 0.3 replaces rows only over its own range, and the rows of the run from
+    0.2 beyond it stay (the join that dropped every row after the killed run lost the
+    last rows of the run)."""
+    base = tmp_path / "postProcessing" / "diag"
+    for start, text in (("0", "0.1\t1\n0.2\t2\n0.3\t3\n0.4\t4\n0.5\t5\n"),
+                        ("0.3", "0.4\t40\n"),
+                        ("0.2", "0.3\t300\n0.4\t400\n0.5\t500\n0.6\t600\n")):
+        (base / start).mkdir(parents=True)
+        (base / start / "d.dat").write_text("# Time\tv\n" + text)
+    joined = foamio.read_time_series(tmp_path, "diag", "d.dat")
+    assert joined["Time"].tolist() == [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    assert joined["v"].tolist() == [1, 2, 300, 40, 500, 600]
+    # Two runs from the same time: the second (d_0.2.dat) is the later one
+    (base / "0.2" / "d_0.2.dat").write_text("# Time\tv\n0.3\t3000\n")
+    joined = foamio.read_time_series(tmp_path, "diag", "d.dat")
+    assert joined["v"].tolist() == [1, 2, 3000, 40, 500, 600]
+
+
 def test_solver_logs_in_the_order_they_ran(tmp_path: Path) -> None:
     """runApplication keeps log.APP.1, log.APP.2 (failed: log.APP.2.failed)...; the
     latest is log.APP: foamio.solver_logs gives them in that order, numbers as numbers."""

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from granular_validation import mutation, reliability
+from granular_validation import faults, mutation, reliability
 
 JUNIT = """<?xml version="1.0" encoding="utf-8"?>
 <testsuites name="pytest tests"><testsuite name="pytest" errors="1" failures="1" skipped="0"
@@ -115,7 +115,7 @@ def test_main_writes_the_report_and_fails_with_a_failed_test(
 
     monkeypatch.setattr(reliability, "run_tests", fake_run)
     out = tmp_path / "RELIABILITY.md"
-    assert reliability.main(["--no-tutorials", "--no-mutations", str(out)]) == 1
+    assert reliability.main(["--no-tutorials", "--no-mutations", "--no-faults", str(out)]) == 1
     assert "| result | FAIL: 2 failed, pytest exit status 1 |" in out.read_text()
     assert "Allrun on its defaults" not in out.read_text()
 
@@ -144,7 +144,7 @@ def test_main_fails_when_a_tutorial_stops_early(tmp_path: Path,
     monkeypatch.setattr(reliability, "run_tests", fake_run)
     monkeypatch.setattr(reliability, "run_tutorials", fake_tutorials)
     out = tmp_path / "RELIABILITY.md"
-    assert reliability.main(["--no-mutations", str(out)]) == 1
+    assert reliability.main(["--no-mutations", "--no-faults", str(out)]) == 1
     text = out.read_text()
     assert "Allrun on its defaults: 1 of 2 reached their endTime" in text
     assert "| stopped | 1 |" in text
@@ -202,10 +202,11 @@ def test_main_fails_when_a_mutation_crashes(tmp_path: Path,
     monkeypatch.setattr(reliability, "run_tests", fake_run)
     monkeypatch.setattr(reliability, "run_mutations", fake_mutations)
     out = tmp_path / "RELIABILITY.md"
-    assert reliability.main(["--no-tutorials", "--mutations", "4", "--seed", "7", str(out)]) == 1
+    assert reliability.main(["--no-tutorials", "--no-faults", "--mutations", "4", "--seed", "7",
+                             str(out)]) == 1
     assert drawn == [(4, 7)]
     assert "1 crashed, 1 unclear" in out.read_text()
-    assert reliability.main(["--no-tutorials", str(out)]) == 1
+    assert reliability.main(["--no-tutorials", "--no-faults", str(out)]) == 1
     assert drawn[-1] == (reliability.MUTATION_RUNS, mutation.DEFAULT_SEED)
     assert reliability.MUTATION_RUNS >= 300
 
@@ -242,3 +243,28 @@ def test_end_time_reached_as_openfoam_stops(tmp_path: Path) -> None:
     _solver_run(tmp_path / "layers" / "above", "1.5", [1.499, 1.5])
     _solver_run(tmp_path / "layers" / "below", "1.5", [0.7, 0.8])
     assert reliability._end_time_reached(tmp_path / "layers") == (0.8, 1.5, False)
+
+
+def test_saved_campaign_reports_as_it_ran(tmp_path: Path) -> None:
+    """A campaign saved by scripts/fault-injection --csv reads back as it was (kills,
+    trials with their differences, seed, wall time), so that the report of
+    --faults-csv counts and lists what the campaign found: a failed resume and a
+    differing trial with its seed."""
+    campaign = faults.Campaign(seed=27, wall_time=12.5)
+    campaign.kills += [
+        faults.Kill("inclinedPlane", 1, "job", 1.5, True, "granularInterFoam", ""),
+        faults.Kill("chute2", 2, "writer", 0.5, True, "granularInterFoam",
+                    "4/U cut at byte 10", resumed=False)]
+    campaign.trials += [
+        faults.Trial("inclinedPlane", 1, 123, 1, 1, 2, True, True, True),
+        faults.Trial("chute2", 2, 456, 1, 1, 2, True, False, False, 1e-13,
+                     ["4/U differs", "4/p_rgh differs"], "boom")]
+    path = tmp_path / "kills.csv"
+    campaign.to_csv(path)
+    again = faults.Campaign.read_csv(path)
+    assert again == campaign
+    tables, notes = faults.campaign_tables(again)
+    assert "1 failed resumes" in tables[0][0] and "1 identical" in tables[0][0]
+    failures = dict(tables)["Failed resumes and differing trials (each with its trial's seed)"]
+    assert failures["seed"].tolist() == [456]
+    assert any("12 s" in note for note in notes)

@@ -156,6 +156,16 @@ int main(int argc, char *argv[])
     #include "initContinuityErrs.H"
     #include "createFields.H"
     #include "createAlphaFluxes.H"
+
+    // A restart resumes with the velocity's boundary conditions as the run
+    // that wrote the time left them after its last corrector: the state of
+    // those that depend on the flux (an outlet's inflow fraction) is not
+    // written, and the rheology's first grad(U) would see them as
+    // constructed
+    if (alphaRestart)
+    {
+        U.correctBoundaryConditions();
+    }
     #include "createGranularControls.H"
     #include "hydrostaticInitialisation.H"
 

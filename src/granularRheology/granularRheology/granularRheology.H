@@ -490,6 +490,13 @@ public:
             //  correctWallViscosity set it: a FatalError if it did not
             const scalarField& wallViscosity(const label patchi) const;
 
+            //- Whether correctWallViscosity has set the viscosity of patch
+            //  patchi (not before the run's first momentum equation)
+            bool hasWallViscosity(const label patchi) const
+            {
+                return wallViscosity_.found(patchi);
+            }
+
             //- Viscosity on the faces [Pa s], the rheology's law evaluated
             //  with the face values of the last correct() (see each
             //  rheology): interpolating cell viscosities instead

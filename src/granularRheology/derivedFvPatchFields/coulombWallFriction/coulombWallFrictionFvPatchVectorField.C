@@ -196,10 +196,24 @@ void Foam::coulombWallFrictionFvPatchVectorField::updateCoeffs()
 
     if (muW_ > 0)
     {
+        const granularRheology& rheology =
+            granularRheology::lookup(db(), alphaName_);
+        const Time& time = db().time();
+        if
+        (
+            !rheology.hasWallViscosity(patch().index())
+         && time.timeIndex() == time.startTimeIndex()
+        )
+        {
+            // Evaluated before the run's first momentum equation (a restart
+            // evaluates the velocity's conditions): the fraction read is the
+            // one the run that wrote the time computed
+            partialSlipFvPatchVectorField::updateCoeffs();
+            return;
+        }
+
         const scalarField& pGrain = lookupPatchField("pGrain", pGrainName_);
-        const scalarField& mu =
-            granularRheology::lookup(db(), alphaName_)
-           .wallViscosity(patch().index());
+        const scalarField& mu = rheology.wallViscosity(patch().index());
         const scalarField& alpha = lookupPatchField("alpha", alphaName_);
 
         const vectorField nHat(patch().nf());
