@@ -227,6 +227,31 @@ def test_logs_and_series_are_kept_across_three_restarts(tmp_path: Path) -> None:
     _identical(reference, case)
 
 
+@pytest.mark.needs_build
+def test_restart_from_every_write_is_bit_for_bit(tmp_path: Path) -> None:
+    """The collapse resumed from each of its first five written times (a copy with the
+    later times removed, ./Allrun again) ends with the uninterrupted run's fields and
+    series, byte for byte. From its second write (0.0090304 s) the outlet has inflow:
+    there a restart differed from 1e-16 at its first step to 7e-4 in U at the end,
+    until the solver evaluated the velocity's conditions at a restart (the outlet's
+    inflow fraction is not written)."""
+    config = faults.CONFIGS["columnCollapse"]
+    reference = _reference(config, tmp_path)
+    written = faults.time_folders(reference)[1:6]
+    assert len(written) == 5
+    for start in written:
+        case = tmp_path / f"from{start.name}"
+        shutil.copytree(reference, case, symlinks=True)
+        for later in faults.time_folders(case):
+            if float(later.name) > float(start.name):
+                shutil.rmtree(later)
+        rc, out = _allrun(case)
+        assert rc == 0, out[-2000:]
+        assert f"Create mesh for time = {start.name}" in foamio.solver_logs(case)[-1].read_text()
+        differences = faults.compare_fields(reference, case)
+        assert not differences, (start.name, differences)
+
+
 def test_join_restarts_drops_the_overlap_and_a_cut_last_line(tmp_path: Path) -> None:
     """A run killed at t = 0.35 while it wrote a row, resumed from 0.2: the joined series
     keeps the first run's rows before 0.2 and the second's from it, and leaves out the
