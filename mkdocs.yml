@@ -1,7 +1,7 @@
 # The documentation site: the pages of doc/ as HTML.
 #   .venv/bin/mkdocs build --strict     # into site/ (git-ignored); open site/index.html
 #   .venv/bin/mkdocs serve              # while editing
-# validation/tests/test_docs_site.py builds it with --strict and checks every link.
+# validation/tests/unit/test_docs_site.py builds it with --strict and checks every link.
 site_name: granularInterFoam
 site_description: Dense granular flows with the mu(I) rheology on OpenFOAM
 docs_dir: doc

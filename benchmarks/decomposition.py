@@ -55,17 +55,17 @@ from typing import TypeVar
 
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import run_benchmarks as rb  # noqa: E402
-from granular_validation import foamio, report  # noqa: E402
-from granular_validation.caseinfo import set_entry  # noqa: E402
-from granular_validation.decomposition import Decomposition, decompose  # noqa: E402
-from granular_validation.study import RUN_OUTPUTS, prepare  # noqa: E402
+from benchmark_cases import (CHUTE_MESHES, PROFILING, RESULTS, TUTORIALS, WORK, Run, Variant,
+                             chute_cells, machine, profiling, run_variant)
+from granular_validation.core import foamio, report
+from granular_validation.core.caseinfo import set_entry
+from granular_validation.core.decomposition import Decomposition, decompose
+from granular_validation.core.run import RUN_OUTPUTS, prepare
 
 T = TypeVar("T")
 
-WORK = rb.WORK / "decomposition"
-RESULTS = rb.RESULTS
+WORK = WORK / "decomposition"
+RESULTS = RESULTS
 MD = RESULTS / "decomposition.md"
 TABLE_CSV = RESULTS / "decomposition.csv"
 PIECES_CSV = RESULTS / "decomposition_pieces.csv"
@@ -95,7 +95,7 @@ class Case:
     @property
     def cells(self) -> int:
         if self.tutorial == "holyoakeChute38":
-            return rb._chute_cells(_variant(self, "serial"))
+            return chute_cells(_variant(self, "serial"))
         return 8000  # the silo's 50 x 160 at dx = d = 1 mm (half domain)
 
 
@@ -107,9 +107,9 @@ def _chute_settings(mesh: tuple[int, int, int, int]) -> dict[str, str]:
 #: state, halved with the mesh spacing. The silo's: Courant number below 0.3 over its
 #: first 0.05 s
 CASES = [
-    Case("chute-default", "holyoakeChute38", _chute_settings(rb.CHUTE_MESHES["default"]),
+    Case("chute-default", "holyoakeChute38", _chute_settings(CHUTE_MESHES["default"]),
          2.5e-4, 20),
-    Case("chute-fine", "holyoakeChute38", _chute_settings(rb.CHUTE_MESHES["fine"]),
+    Case("chute-fine", "holyoakeChute38", _chute_settings(CHUTE_MESHES["fine"]),
          1.25e-4, 20),
     Case("silo", "silo", {}, 5e-4, 100),
 ]
@@ -198,7 +198,7 @@ def _fixed_step(case: Path, dt: float, steps: int) -> None:
     end = f"{steps * dt:.10g}"
     for entry, value in (("adjustTimeStep", "no"), ("deltaT", f"{dt:.10g}"), ("endTime", end),
                          ("writeInterval", end), ("functions", "{}"),
-                         ("profiling", rb.PROFILING)):
+                         ("profiling", PROFILING)):
         set_entry(case, "system/controlDict", entry, value)
 
 
@@ -207,7 +207,7 @@ def base_case(c: Case) -> Path:
     base = WORK / f"{c.name}-base"
     if base.exists():
         shutil.rmtree(base)  # our own scratch copy
-    prepare(rb.TUTORIALS / c.tutorial, base, c.settings)
+    prepare(TUTORIALS / c.tutorial, base, c.settings)
     _fixed_step(base, c.dt, c.steps)
     for file, entry, value in c.edits:
         set_entry(base, file, entry, value)
@@ -222,9 +222,9 @@ def _copy(base: Path, name: str) -> Path:
     return case
 
 
-def _variant(c: Case, method: str) -> rb.Variant:
-    return rb.Variant(f"{c.name}-{method}", c.tutorial, "granularInterFoam", c.settings,
-                      ranks=1 if method == "serial" else 2)
+def _variant(c: Case, method: str) -> Variant:
+    return Variant(f"{c.name}-{method}", c.tutorial, "granularInterFoam", c.settings,
+                   ranks=1 if method == "serial" else 2)
 
 
 def _decompose(c: Case, case: Path, method: str, pieces: int = 2) -> Decomposition:
@@ -292,7 +292,7 @@ def _quiet(measure: Callable[[], T], what: str) -> tuple[T, float]:
 class Timed:
     """The runs of one method of a case, with the other processes' load during each."""
 
-    runs: list[rb.Run] = field(default_factory=list)
+    runs: list[Run] = field(default_factory=list)
     foreign: list[float] = field(default_factory=list)
 
     @property
@@ -321,13 +321,13 @@ def timed_runs(c: Case, base: Path, repeats: int,
 
 
 def _run_decomposed(c: Case, base: Path, method: str,
-                    repeat: int) -> tuple[rb.Run, Decomposition | None]:
+                    repeat: int) -> tuple[Run, Decomposition | None]:
     """A fresh copy of base, decomposed by method unless serial (decomposePar takes a
     second or two of the locked time, outside the time per step), run and removed."""
     case = _copy(base, f"{c.name}-{method}-r{repeat}")
     try:
         d = None if method == "serial" else _decompose(c, case, method)
-        return rb._run(_variant(c, method), case, c.steps), d
+        return run_variant(_variant(c, method), case, c.steps), d
     finally:
         shutil.rmtree(case)
 
@@ -343,9 +343,9 @@ def two_at_once(c: Case, base: Path, repeats: int) -> float:
         alone = _copy(base, f"{c.name}-alone-r{repeat}")
         pair = [_copy(base, f"{c.name}-pair{i}-r{repeat}") for i in range(2)]
         try:
-            one = rb._run(v, alone, c.steps).per_step
+            one = run_variant(v, alone, c.steps).per_step
             with ThreadPoolExecutor(2) as pool:
-                both = list(pool.map(lambda case: rb._run(v, case, c.steps).per_step, pair))
+                both = list(pool.map(lambda case: run_variant(v, case, c.steps).per_step, pair))
             return sum(both) / 2 / one
         finally:
             for case in (alone, *pair):
@@ -407,7 +407,7 @@ def mpi_counts(c: Case, base: Path) -> dict[str, float]:
     gathers = sum(per_step(kind, rank) for kind in ("Send", "Bsend", "Ssend")
                   for rank in (0, 1))
     vector = sum(per_step(kind, 0) for kind in ("Alltoallv", "Allgather", "Allgatherv",
-                                                  "Gatherv", "Scatterv", "Bcast", "Reduce"))
+                                                "Gatherv", "Scatterv", "Bcast", "Reduce"))
     collectives = per_step("Allreduce", 0) + per_step("Alltoall", 0) + vector + gathers
     iterations = {k: (its_long.get(k, 0) - its_short.get(k, 0)) / n
                   for k in set(its_long) | set(its_short)}
@@ -438,8 +438,8 @@ def _gnu_time(cmd: list[str], cwd: Path, timeout: float = 3600) -> tuple[str, fl
 # --------------------------------------------------------------------------------------
 
 def chute_2m_cells() -> int:
-    return rb._chute_cells(rb.Variant("chute-2M", "holyoakeChute38", "granularInterFoam",
-                                      _chute_settings(CHUTE_2M)))
+    return chute_cells(Variant("chute-2M", "holyoakeChute38", "granularInterFoam",
+                               _chute_settings(CHUTE_2M)))
 
 
 def chute_2m_case() -> tuple[Path, dict[str, float]]:
@@ -452,7 +452,7 @@ def chute_2m_case() -> tuple[Path, dict[str, float]]:
     info: dict[str, float] = {}
     if case.exists():
         shutil.rmtree(case)
-    shutil.copytree(rb.TUTORIALS / "holyoakeChute38", case, ignore=RUN_OUTPUTS)
+    shutil.copytree(TUTORIALS / "holyoakeChute38", case, ignore=RUN_OUTPUTS)
     shutil.copytree(case / "0.orig", case / "0")
     for key, value in _chute_settings(CHUTE_2M).items():
         set_entry(case, "system/caseSettings", key, value)
@@ -489,7 +489,7 @@ def decompose_2m(case: Path) -> list[dict[str, object]]:
 
 
 def serial_2m(case: Path, fine: Case) -> dict[str, float]:
-    """A short serial fixed-step run of the 2M chute: its time per step (as rb._run: from
+    """A short serial fixed-step run of the 2M chute: its time per step (as _run: from
     the end of the first step to the end of the last), linear-solver iterations per step
     (steps 2 to the last) and peak memory. The step is the fine chute's, scaled with the
     mesh spacing."""
@@ -504,7 +504,7 @@ def serial_2m(case: Path, fine: Case) -> dict[str, float]:
     (log, wall, rss), foreign = _quiet(measure, "2M chute serial")
     clocks = [float(t) for t in re.findall(r"ExecutionTime = ([\d.e+-]+) s", log)]
     per_step = (clocks[-1] - clocks[0]) / (len(clocks) - 1)
-    loop, solves = rb._profiling(case)
+    loop, solves = profiling(case)
     # Iterations of the steps after the first (the first starts from the initial state)
     steps = re.split(r"^Time = ", log, flags=re.MULTILINE)[2:]
     its = [_iterations(step) for step in steps]
@@ -731,7 +731,7 @@ def write_markdown(table: pd.DataFrame, pieces: pd.DataFrame, inputs: pd.DataFra
     cells = f"{chute_2m_cells():,}".replace(",", " ")
     text = [
         "# Domain decomposition: hierarchical against scotch, and 64 ranks", "",
-        f"Machine: {rb.machine()}. Written by `benchmarks/decomposition.py` (source "
+        f"Machine: {machine()}. Written by `benchmarks/decomposition.py` (source "
         "etc/bashrc; `--estimate-only` re-measures the model's inputs and rewrites the "
         "estimate, keeping the two decomposition tables).", "",
         "scotch is OpenFOAM v1912's own scotchDecomp built against Debian's libscotch 7.0.3 "

@@ -16,7 +16,7 @@ Reported per segment (one Allrun) and rank: the resident memory after the segmen
 first minute (largest over smallest: flat within 5 % is the goal), and the file
 descriptors' range; for the whole run, the simulated time reached, the restarts'
 messages, and the granular volume balance of the open chute over all the segments
-joined (granular_validation.chute.volume_balance of the series joined over the
+joined (granular_validation.cases.chute.volume_balance of the series joined over the
 restarts), which a lost or doubled step would break.
 """
 
@@ -36,8 +36,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from granular_validation import chute, faults, foamio, report
-from granular_validation.caseinfo import set_entry
+from granular_validation.cases import chute
+from granular_validation.qa import faults
+from granular_validation.core import foamio, report
+from granular_validation.core.caseinfo import set_entry
 
 PROJECT = Path(__file__).resolve().parents[1]
 RESULTS = PROJECT / "benchmarks" / "results"
@@ -137,9 +139,9 @@ def run(minutes: float, kills_every: tuple[float, float], seed: int, case: Path
             if kind == "write":
                 folder = case / "processor0"
                 known: set[str] = set()
-                faults._new_time_folder(folder, known)
+                faults.new_time_folder(folder, known)
                 deadline = time.monotonic() + 120
-                while not faults._new_time_folder(folder, known) and time.monotonic() < deadline:
+                while not faults.new_time_folder(folder, known) and time.monotonic() < deadline:
                     time.sleep(0.0005)
                 time.sleep(rng.uniform(0, 0.003))
                 faults.kill_session(proc.pid)

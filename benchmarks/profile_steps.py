@@ -26,17 +26,17 @@ from pathlib import Path
 
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import run_benchmarks as rb  # noqa: E402
-from granular_validation import report  # noqa: E402
-from granular_validation.caseinfo import set_entry  # noqa: E402
+from benchmark_cases import (CHUTE_MESHES, PROJECT, RESULTS, Variant, chute_variants,
+                             iterations, prepare_variant, variants)
+from granular_validation.core import report
+from granular_validation.core.caseinfo import set_entry
 
 #: The commit that profile_baseline.csv (the collapse) and profile_baseline_chute.csv
 #: were measured on, with that commit's benchmarks/profile: before the speed work of the
 #: momentum solve, the pressure solver and the time step (issue 16)
 BASELINE_COMMIT = "5b08afe"
-BASELINE = {"collapse": rb.RESULTS / "profile_baseline.csv",
-            "chute": rb.RESULTS / "profile_baseline_chute.csv"}
+BASELINE = {"collapse": RESULTS / "profile_baseline.csv",
+            "chute": RESULTS / "profile_baseline_chute.csv"}
 
 #: The solvers compared, by benchmark variant name
 SOLVERS = ("granularInterFoam-Jop-cap", "interFoam-Newtonian")
@@ -101,7 +101,7 @@ def _callgrind(solver: str, case: Path) -> dict[str, int]:
                          cwd=case, check=True, capture_output=True, text=True).stdout
     text = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100",
                            str(out)], check=True, capture_output=True, text=True).stdout
-    counts: dict[str, int] = {"U iterations": rb._iterations(log, "U[xyz]")}
+    counts: dict[str, int] = {"U iterations": iterations(log, "U[xyz]")}
     for line in text.splitlines():
         if "PROGRAM TOTALS" in line:
             counts["PROGRAM TOTALS"] = int(line.split()[0].replace(",", ""))
@@ -113,33 +113,33 @@ def _callgrind(solver: str, case: Path) -> dict[str, int]:
     return counts
 
 
-def _variants(case: str, cells: tuple[int, ...] | None) -> tuple[list[rb.Variant], float]:
+def profile_variants(case: str, cells: tuple[int, ...] | None) -> tuple[list[Variant], float]:
     """The two solvers' variants on the column collapse or the 3D chute, and the step."""
     if case == "collapse":
-        by_name = {v.name: v for v in rb.variants(cells or (100, 50))}
+        by_name = {v.name: v for v in variants(cells or (100, 50))}
         return [by_name[name] for name in SOLVERS], 1e-4
     # The chute with no-slip side walls (stock interFoam cannot run the Coulomb walls)
-    mesh = dict(zip(("nx", "ny", "nzIn", "nzAir"), map(str, cells or rb.CHUTE_MESHES["default"])))
-    chute = {v.name: v for v in rb.chute_variants()}
+    mesh = dict(zip(("nx", "ny", "nzIn", "nzAir"), map(str, cells or CHUTE_MESHES["default"])))
+    chute = {v.name: v for v in chute_variants()}
     return [dataclasses.replace(chute[f"chute-fine-noSlipWalls-{name}"], settings=mesh,
                                 name=f"chute-noSlipWalls-{name}")
             for name in ("granularInterFoam", "interFoam-Newtonian")], 2.5e-4
 
 
-def per_step(variants: list[rb.Variant], dt: float, steps: tuple[int, int]) -> pd.DataFrame:
+def per_step(variants: list[Variant], dt: float, steps: tuple[int, int]) -> pd.DataFrame:
     """Instructions per step of every function, one column per variant."""
     columns = {}
     for v in variants:
         runs = []
         for n in steps:
-            case_dir = rb._prepare(v, n, dt, f"profile{n}")
+            case_dir = prepare_variant(v, n, dt, f"profile{n}")
             # No write at the end: the two runs' writes differ in content, not per step
             set_entry(case_dir, "system/controlDict", "writeInterval", "1e6")
             runs.append(_callgrind(v.solver, case_dir))
             shutil.rmtree(case_dir)  # a scratch copy, with its callgrind output
         first, second = runs
         columns[v.name] = {f: (second[f] - first.get(f, 0)) / (steps[1] - steps[0])
-                         for f in second}
+                           for f in second}
     table = pd.DataFrame(columns).fillna(0.0)
     table.index.name = "function"
     return table
@@ -154,9 +154,9 @@ def main(argv: list[str]) -> int:
                         "default: the tutorial's)")
     parser.add_argument("--steps", type=int, nargs=2, default=(5, 15))
     args = parser.parse_args(argv)
-    variants, dt = _variants(args.case, tuple(args.cells) if args.cells else None)
+    variants, dt = profile_variants(args.case, tuple(args.cells) if args.cells else None)
     table = per_step(variants, dt, tuple(args.steps))
-    rb.RESULTS.mkdir(parents=True, exist_ok=True)
+    RESULTS.mkdir(parents=True, exist_ok=True)
     suffix = "" if args.case == "collapse" else f"_{args.case}"
     granular, stock = table.columns[:2]
     # Functions above 0.05 % of a step in either solver: the thousands below are noise
@@ -164,7 +164,7 @@ def main(argv: list[str]) -> int:
     shown = (table.abs().max(axis=1) >= 5e-4 * table.loc["PROGRAM TOTALS"].max()) \
         | table.index.isin(["PROGRAM TOTALS", "U iterations"])
     table = table[shown]
-    table.sort_values(granular, ascending=False).to_csv(rb.RESULTS / f"profile_per_step{suffix}.csv")
+    table.sort_values(granular, ascending=False).to_csv(RESULTS / f"profile_per_step{suffix}.csv")
 
     # The baseline was measured at the default mesh and steps only
     baseline = BASELINE[args.case].exists() and not args.cells and tuple(args.steps) == (
@@ -184,7 +184,7 @@ def main(argv: list[str]) -> int:
             label = "one time step" if name == "PROGRAM TOTALS" else f"`{_short(name)[:110]}`"
             rows.append({"function": label, **{
                 f"{c} [M instr/step]": table.loc[name, c] / 1e6 for c in table.columns}})
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=rb.PROJECT,
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=PROJECT,
                             capture_output=True, text=True).stdout.strip()
     lines = [
         "# Instructions per time step: granularInterFoam against stock interFoam",
@@ -229,7 +229,7 @@ def main(argv: list[str]) -> int:
             "benchmarks/RESULTS.md and doc/validation.md (\"Speed\") give the runs.",
             "",
         ]
-    (rb.RESULTS / f"profile{suffix}.md").write_text("\n".join(lines))
+    (RESULTS / f"profile{suffix}.md").write_text("\n".join(lines))
     print("\n".join(lines))
     return 0
 

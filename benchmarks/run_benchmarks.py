@@ -23,8 +23,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import os
-import platform
 import re
 import shutil
 import statistics
@@ -32,154 +30,22 @@ import subprocess
 import sys
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
 
-PROJECT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(PROJECT / "validation"))
-from granular_validation import report  # noqa: E402
-from granular_validation.caseinfo import set_entry  # noqa: E402
-from granular_validation.study import prepare  # noqa: E402
-
-TUTORIALS = PROJECT / "tutorials" / "granularInterFoam"
-WORK = Path(os.environ.get("FOAM_RUN", PROJECT / "run")) / "benchmarks"
-RESULTS = PROJECT / "benchmarks" / "results"
-
-
-@dataclass(frozen=True)
-class Variant:
-    """One solver set-up on one case."""
-
-    name: str
-    tutorial: str
-    solver: str
-    settings: dict[str, str]
-    transport: dict[str, str] = field(default_factory=dict)
-    ranks: int = 1
-    #: (file, entry, value) edits of other case files, after setFields
-    edits: tuple[tuple[str, str, str], ...] = ()
-
-
-def _prepare(v: Variant, steps: int, dt: float, tag: str) -> Path:
-    case = WORK / f"{v.name}-{tag}"
-    if case.exists():
-        shutil.rmtree(case)  # benchmark cases are our own scratch copies
-    prepare(TUTORIALS / v.tutorial, case, v.settings)
-    for entry, value in (("adjustTimeStep", "no"), ("deltaT", f"{dt:g}"),
-                         ("endTime", f"{steps * dt:.10g}"), ("writeInterval", f"{steps * dt:.10g}")):
-        set_entry(case, "system/controlDict", entry, value)
-    set_entry(case, "system/controlDict", "functions", "{}")
-    set_entry(case, "system/controlDict", "profiling", PROFILING)
-    for entry, value in v.transport.items():
-        set_entry(case, "constant/transportProperties", entry, value)
-    for file, entry, value in v.edits:
-        set_entry(case, file, entry, value)
-    if v.ranks > 1:
-        subprocess.run(["decomposePar", "-force"], cwd=case, check=True, capture_output=True)
-    return case
-
-
-#: ESI OpenFOAM's own profiling: the time of the time loop and of every linear solve in it
-PROFILING = "{ active true; cpuInfo false; memInfo false; sysInfo false; }"
-
-#: The tutorials' settings before the speed work (issue 16, from
-#: commit 5b08afe): "-before" variants put them back, so that each table shows the change
-#: side by side. U to an absolute 1e-12 of the momentum residual, p_rgh by conjugate
-#: gradients, every cell held to maxCo, two pressure correctors (the chute now runs four),
-#: the non-orthogonal corrections computed (the chute's box mesh now drops them).
-#: The exact keywords UFinal and p_rghFinal take precedence over the tutorials' "U.*" and
-#: $p_rgh.
-BEFORE: tuple[tuple[str, str, str], ...] = (
-    ("system/fvSolution", "solvers.U",
-     "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }"),
-    ("system/fvSolution", "solvers.UFinal",
-     "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }"),
-    ("system/fvSolution", "solvers.p_rgh",
-     "{ solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0.01; }"),
-    ("system/fvSolution", "solvers.p_rghFinal",
-     "{ solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }"),
-    ("constant/granularProperties", "courantCells", "all"),
-    ("constant/granularProperties", "momentumResidual", "equation"),
-    ("system/fvSolution", "PIMPLE.nCorrectors", "2"),
-    ("system/fvSchemes", "laplacianSchemes.default", "Gauss linear corrected"),
-    ("system/fvSchemes", "snGradSchemes.default", "corrected"),
-)
-
-
-def before(v: Variant) -> Variant:
-    """The variant with the settings before the speed work."""
-    return dataclasses.replace(v, name=f"{v.name}-before", edits=v.edits + BEFORE)
+import profile_steps
+from benchmark_cases import (PROJECT, RESULTS, TUTORIALS, WORK, Run, Variant, before,
+                             chute_cells, chute_variants, iterations, machine, prepare_variant,
+                             run_variant, variants)
+from granular_validation.core import report
+from granular_validation.core.caseinfo import set_entry
+from granular_validation.core.run import prepare
 
 
 def reference_of(name: str, stock: str) -> str:
     """The stock interFoam run a variant is compared with: the one of the same settings."""
     return f"{stock}-before" if name.endswith("-before") else stock
-
-
-@dataclass
-class Run:
-    """One run of a variant: time loop and linear solves per step, iterations per step."""
-
-    per_step: float
-    solvers_per_step: float
-    #: linear-solver iterations per step: U (all components) and p_rgh
-    u_iterations: float
-    p_iterations: float
-    #: peak resident memory [MiB]; NaN for MPI runs
-    rss: float
-
-
-def _profiling(case: Path) -> tuple[float, float]:
-    """Seconds of the time loop and of the linear solves inside it, from the last time's
-    uniform/profiling (the master's, in parallel)."""
-    roots = [case / "processor0", case]
-    files = sorted((f for root in roots for f in root.glob("*/uniform/profiling")),
-                   key=lambda f: float(f.parts[-3]))
-    if not files:
-        raise RuntimeError(f"no uniform/profiling written in {case}")
-    triggers = re.findall(r"id\s+(\d+);\s*(?:parentId\s+(\d+);)?\s*description\s+\"([^\"]*)\";"
-                          r"\s*calls\s+\d+;\s*totalTime\s+([\d.e+-]+);", files[-1].read_text())
-    parent = {i: p for i, p, _, _ in triggers}
-    loop = next(i for i, _, d, _ in triggers if d.startswith("time.run()"))
-
-    def in_loop(i: str) -> bool:
-        while i:
-            if i == loop:
-                return True
-            i = parent.get(i, "")
-        return False
-
-    total = next(float(t) for i, _, _, t in triggers if i == loop)
-    solves = sum(float(t) for i, _, d, t in triggers
-                 if d.startswith("fvMatrix::solve.") and in_loop(parent[i]))
-    return total, solves
-
-
-def _iterations(log: str, pattern: str) -> int:
-    return sum(int(n) for n in re.findall(
-        rf"Solving for {pattern}, .*No Iterations (\d+)", log))
-
-
-def _run(v: Variant, case: Path, steps: int) -> Run:
-    """Run one prepared case (steps fixed steps) and measure it."""
-    cmd = [v.solver] if v.ranks == 1 else ["mpirun", "-np", str(v.ranks), v.solver, "-parallel"]
-    proc = subprocess.run(["/usr/bin/time", "-f", "MAXRSS %M"] + cmd, cwd=case,
-                          capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise RuntimeError(f"{v.name} failed in {case}:\n{proc.stdout[-1500:]}{proc.stderr[-1500:]}")
-    rss = float(re.search(r"MAXRSS (\d+)", proc.stderr).group(1)) / 1024
-    # From the end of the first step to the end of the last: the first step carries
-    # one-off work (the mesh's demand-driven geometry, Open MPI's connections), which
-    # made a 20-step 2-rank run of the small chute 15 % slower per step
-    clocks = [float(t) for t in re.findall(r"ExecutionTime = ([\d.e+-]+) s", proc.stdout)]
-    per_step = (clocks[-1] - clocks[0]) / (len(clocks) - 1)
-    # The linear solves' share of the time loop, from OpenFOAM's profiling
-    loop, solves = _profiling(case)
-    return Run(per_step, per_step * solves / loop,
-               _iterations(proc.stdout, "U[xyz]") / steps, _iterations(proc.stdout, "p_rgh") / steps,
-               rss if v.ranks == 1 else float("nan"))
 
 
 def _interleaved(vs: list[Variant], repeats: int, steps: int,
@@ -189,8 +55,8 @@ def _interleaved(vs: list[Variant], repeats: int, steps: int,
     runs: dict[str, list[Run]] = {v.name: [] for v in vs}
     for repeat in range(repeats):
         for v in vs:
-            case = _prepare(v, steps, dt(v), f"r{repeat}")
-            runs[v.name].append(_run(v, case, steps))
+            case = prepare_variant(v, steps, dt(v), f"r{repeat}")
+            runs[v.name].append(run_variant(v, case, steps))
             shutil.rmtree(case)
     return runs
 
@@ -201,12 +67,12 @@ def throughput_ceiling(v: Variant, repeats: int, steps: int, dt: float) -> dict[
     bandwidth and caches, or two virtual cores on one physical core)."""
     alone, together = [], []
     for repeat in range(repeats):
-        case = _prepare(v, steps, dt, f"ceiling{repeat}-0")
-        alone.append(_run(v, case, steps).per_step)
+        case = prepare_variant(v, steps, dt, f"ceiling{repeat}-0")
+        alone.append(run_variant(v, case, steps).per_step)
         shutil.rmtree(case)
-        cases = [_prepare(v, steps, dt, f"ceiling{repeat}-{i}") for i in range(2)]
+        cases = [prepare_variant(v, steps, dt, f"ceiling{repeat}-{i}") for i in range(2)]
         with ThreadPoolExecutor(2) as pool:
-            both = list(pool.map(lambda c: _run(v, c, steps).per_step, cases))
+            both = list(pool.map(lambda c: run_variant(v, c, steps).per_step, cases))
         together.append(sum(both) / 2)
         for case in cases:
             shutil.rmtree(case)
@@ -241,68 +107,8 @@ def _cost_row(v: Variant, runs: list[Run], reference: list[Run] | None,
     return row
 
 
-def variants(collapse_cells: tuple[int, int]) -> list[Variant]:
-    nx, nz = collapse_cells
-    # The tutorial's collapse at a = 1 in a box 4 L0 long: nx x nz cells of L0/(nx/4)
-    L0 = 0.02
-    dx = 4 * L0 / nx
-    collapse = {"a": "1", "L0": f"{L0:g}", "d": "0.0005", "boxLength": "4", "dx": repr(dx),
-                "headroom": repr(nz * dx / L0 - 1)}
-    newtonian = {"grains.transportModel": "Newtonian", "grains.nu": "1e-4"}
-    bg = {"grains.muICoeffs.frictionLaw": "BarkerGray", "grains.muICoeffs.muInf": "0.05",
-          "grains.muICoeffs.alpha": "1.9"}
-    cm = {"grains.muICoeffs.regularisation": "ChauchatMedale", "grains.muICoeffs.lambda": "1e-3"}
-    stock = Variant("interFoam-Newtonian", "columnCollapse", "interFoam", collapse, newtonian)
-    granular = Variant("granularInterFoam-Jop-cap", "columnCollapse", "granularInterFoam", collapse)
-    return [
-        stock,
-        before(stock),
-        Variant("interFoam-muI", "columnCollapse", "interFoam", collapse),
-        granular,
-        before(granular),
-        Variant("granularInterFoam-Jop-ChauchatMedale", "columnCollapse", "granularInterFoam",
-                collapse, cm),
-        Variant("granularInterFoam-BarkerGray-cap", "columnCollapse", "granularInterFoam",
-                collapse, bg),
-        Variant("granularInterFoam-Jop-cap-2ranks", "columnCollapse", "granularInterFoam",
-                collapse, ranks=2),
-    ]
-
-
-#: The chute meshes: (nx, ny, nzIn, nzAir)
-CHUTE_MESHES = {"default": (100, 16, 10, 6), "fine": (200, 32, 20, 12)}
-
 #: Simulated seconds of the adaptive-step chute runs
 CHUTE_WINDOW = 0.1
-
-
-#: Stock interFoam cannot run the Coulomb walls (their wall viscosity is the rheology's
-#: correctWallViscosity, which granularInterFoam calls): for the comparison both solvers
-#: get no-slip side walls
-NO_SLIP_WALLS = (("0/U", "boundaryField.sideWalls", "{ type noSlip; }"),)
-
-
-def chute_variants() -> list[Variant]:
-    out = []
-    for mesh, (nx, ny, nz_in, nz_air) in CHUTE_MESHES.items():
-        settings = {"nx": str(nx), "ny": str(ny), "nzIn": str(nz_in), "nzAir": str(nz_air)}
-        for ranks in (1, 2):
-            out.append(Variant(f"chute-{mesh}-{ranks}rank{'s' if ranks > 1 else ''}",
-                               "holyoakeChute38", "granularInterFoam", settings, ranks=ranks))
-    fine = dict(zip(("nx", "ny", "nzIn", "nzAir"), map(str, CHUTE_MESHES["fine"])))
-    newtonian = {"grains.transportModel": "Newtonian", "grains.nu": "1e-4"}
-    stock = Variant("chute-fine-noSlipWalls-interFoam-Newtonian", "holyoakeChute38",
-                    "interFoam", fine, newtonian, edits=NO_SLIP_WALLS)
-    granular = Variant("chute-fine-noSlipWalls-granularInterFoam", "holyoakeChute38",
-                       "granularInterFoam", fine, edits=NO_SLIP_WALLS)
-    out += [stock, before(stock), granular, before(granular)]
-    return out
-
-
-def _chute_cells(v: Variant) -> int:
-    """Cells of a chute variant's structured mesh: nx ny (nzIn + nzAir)."""
-    nx, ny, nz_in, nz_air = (int(v.settings[k]) for k in ("nx", "ny", "nzIn", "nzAir"))
-    return nx * ny * (nz_in + nz_air)
 
 
 def _chute_dt(v: Variant) -> float:
@@ -367,8 +173,8 @@ def adaptive_run(v: Variant, end_time: float, simulated: float,
            "cells": cells, "ranks": v.ranks, "simulated [s]": simulated, "steps": n_steps,
            "mean dt [s]": simulated / n_steps, "wall [s]": wall,
            "wall per simulated second [s]": wall / simulated,
-           "U iterations/step": _iterations(proc.stdout, "U[xyz]") / n_steps,
-           "p_rgh iterations/step": _iterations(proc.stdout, "p_rgh") / n_steps,
+           "U iterations/step": iterations(proc.stdout, "U[xyz]") / n_steps,
+           "p_rgh iterations/step": iterations(proc.stdout, "p_rgh") / n_steps,
            **_limiting_cells(case)}
     if evaluate is not None:
         if v.ranks > 1:
@@ -391,7 +197,7 @@ COLLAPSE_SECTION = ("<!-- collapse tutorial: benchmarks/run --collapse-only rewr
 def _collapse_answers(case: Path) -> dict[str, object]:
     """The front and the height at the axis at the end of a collapse run (the run-out and
     the final height when it ran to t* = 6)."""
-    from granular_validation import collapse
+    from granular_validation.cases import collapse
 
     result = collapse.evaluate(collapse.read_run(case))
     return {"front/L0": result.runout, "height at the axis/L0": result.height,
@@ -402,7 +208,7 @@ def collapse_tutorial(end: float) -> pd.DataFrame:
     """The tutorial collapse from its start to t* = end on 2 ranks, now and before; its
     front ('L_inf/L0' at the end: the run-out at t* = 6) and height at the axis."""
     import math
-    from granular_validation.caseinfo import read_case_settings
+    from granular_validation.core.caseinfo import read_case_settings
 
     settings = read_case_settings(TUTORIALS / "columnCollapse")
     time_scale = math.sqrt(float(settings["a"]) * float(settings["L0"]) / float(settings["g0"]))
@@ -461,7 +267,7 @@ def chute_benchmarks(repeats: int, steps: int) -> tuple[pd.DataFrame, pd.DataFra
             if "noSlipWalls" in v.name else None
         serial = runs[v.name.replace("2ranks", "1rank")] if v.ranks > 1 else None
         row = _cost_row(v, runs[v.name], stock, serial)
-        cells = _chute_cells(v)
+        cells = chute_cells(v)
         row = {"variant": v.name, "cells": cells, "fixed dt [s]": _chute_dt(v), **row}
         if v.ranks == 1:
             row["RSS per million cells [MiB]"] = row["peak RSS [MiB]"] / cells * 1e6
@@ -500,7 +306,8 @@ TTS_VARIANTS: list[tuple[str, dict[str, str], list[tuple[str, str, str]]]] = [
 def time_to_solution(repeats: int) -> pd.DataFrame:
     """Simulated and wall time for the inclined plane (nz = TTS_NZ, from rest) to come
     within TTS_TOLERANCE (relative L2 of u) of the Bagnold profile and stay there."""
-    from granular_validation import foamio, inclined_plane
+    from granular_validation.core import foamio
+    from granular_validation.cases import inclined_plane
 
     rows = []
     walls: dict[str, list[float]] = {name: [] for name, _, _ in TTS_VARIANTS}
@@ -556,7 +363,6 @@ def instruction_counts() -> pd.DataFrame:
     """Instructions per step (callgrind, start-up excluded) of every column-collapse variant
     and of the chute against stock interFoam: what the wall times measure, without this
     machine's 10-20 % noise."""
-    import profile_steps
 
     collapse = {v.name: v for v in variants((100, 50))}
     names = ["interFoam-Newtonian", "interFoam-Newtonian-before", "interFoam-muI",
@@ -568,7 +374,7 @@ def instruction_counts() -> pd.DataFrame:
     stiffness = [dataclasses.replace(jop, name=f"granularInterFoam-Jop-cap-etaMax{eta_max}",
                                      settings={**jop.settings, "etaMax": eta_max})
                  for eta_max in ("5", "500")]
-    chute, chute_dt = profile_steps._variants("chute", None)
+    chute, chute_dt = profile_steps.profile_variants("chute", None)
     chute = chute + [before(v) for v in chute]
     tables = [("column collapse 100 x 50", profile_steps.per_step(
                   [collapse[n] for n in names] + stiffness, 1e-4, (5, 15)),
@@ -626,7 +432,6 @@ def nonlocal_cost(repeats: int, steps: int, instructions: bool) -> pd.DataFrame:
     for local, nonlocal_ in zip(vs[::2], vs[1::2]):
         counts = {}
         if instructions:
-            import profile_steps
             table = profile_steps.per_step([local, nonlocal_], dts[local.name], (5, 15))
             counts = {name: table.loc["PROGRAM TOTALS", name] for name in table.columns}
         for v in (local, nonlocal_):
@@ -655,15 +460,6 @@ def nonlocal_section(table: pd.DataFrame, repeats: int, steps: int) -> str:
         f"{NONLOCAL_TARGET:g})**", "",
         report.markdown_table(table, "{:.4g}"), "",
         NONLOCAL_SECTION[1]])
-
-
-def machine() -> str:
-    cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
-                if line.startswith("model name")), platform.processor())
-    mem = next((line.split()[1] for line in Path("/proc/meminfo").read_text().splitlines()
-                if line.startswith("MemTotal")), "?")
-    return (f"{cpu}, {os.cpu_count()} cores, {int(mem) // 1024 // 1024} GiB; "
-            f"{platform.platform()}; OpenFOAM {os.environ.get('WM_PROJECT_VERSION', '?')}")
 
 
 def main(argv: list[str]) -> int:

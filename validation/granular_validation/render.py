@@ -1,6 +1,6 @@
 """Headless pictures and animations of a case: pyvista's OpenFOAM reader, off-screen VTK.
 
-Usage: python -m granular_validation.render CASE [--preset NAME] [--time T]
+Usage: granular-validate render CASE [--preset NAME] [--time T]
                                                  [--animate] [--fps N] [--out FILE] [--list]
 
 Reads ``CASE/<name>.foam`` (an empty file, made when absent, as ParaView opens it)
@@ -60,7 +60,7 @@ _LAYOUTS: dict[str, tuple[Region, ScalarBarArgs]] = {
                {"vertical": False, "position_x": 0.2, "position_y": 0.04, "width": 0.6, "height": 0.1}),
 }
 
-_GRAINS_COLOURS = ("#d6e6f4", "#a8733a")   # air (alpha 0) to grains (alpha 1)
+GRAINS_COLOURS = ("#d6e6f4", "#a8733a")   # air (alpha 0) to grains (alpha 1)
 
 
 class RenderError(RuntimeError):
@@ -385,7 +385,7 @@ def _colour_map(preset: Preset) -> Colormap:
     from matplotlib.colors import LinearSegmentedColormap
 
     if preset.cmap == "grains":
-        return LinearSegmentedColormap.from_list("grains", list(_GRAINS_COLOURS))
+        return LinearSegmentedColormap.from_list("grains", list(GRAINS_COLOURS))
     return colormaps[preset.cmap]
 
 
@@ -594,7 +594,7 @@ class Renderer:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m granular_validation.render",
+    parser = argparse.ArgumentParser(prog="granular-validate render",
                                      description=(__doc__ or "").splitlines()[0])
     parser.add_argument("case", nargs="?", default=".", help="case folder (default: .)")
     parser.add_argument("--preset", choices=sorted(PRESETS),
@@ -622,7 +622,3 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     print(path)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

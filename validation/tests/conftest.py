@@ -9,13 +9,16 @@ from pathlib import Path
 
 import pytest
 
-PROJECT_DIR = Path(__file__).resolve().parents[2]
-TUTORIALS = PROJECT_DIR / "tutorials" / "granularInterFoam"
-TEST_CASES = Path(__file__).resolve().parent / "cases"
+from granular_validation.cases import collapse
+from granular_validation.core import paths
+from granular_validation.core.run import RUN_OUTPUTS, prepare
 
-from granular_validation import collapse, study
+PROJECT_DIR = paths.PROJECT_DIR
+TUTORIALS = paths.TUTORIALS_DIR
+TEST_CASES = paths.TEST_CASES_DIR
+
 # The tests set entries of their cases as the harness does: ``from conftest import set_entry``
-from granular_validation.caseinfo import set_entry  # noqa: F401  (re-exported)
+from granular_validation.core.caseinfo import set_entry  # noqa: F401  (re-exported)
 
 
 def run(cmd: list[str], cwd: Path, check: bool = True, timeout: float = 900) -> subprocess.CompletedProcess[str]:
@@ -83,7 +86,7 @@ def run_test_application(case: Path, *options: str) -> list[str]:
 
 def copy_case(source: Path, destination: Path) -> Path:
     """Copy a case without its run outputs (in its suite variant); restore 0.orig as 0."""
-    shutil.copytree(source, destination, ignore=study.RUN_OUTPUTS)
+    shutil.copytree(source, destination, ignore=RUN_OUTPUTS)
     for key, value in SUITE_SETTINGS.get(source.name, {}).items():
         set_entry(destination, "system/caseSettings", key, value)
     if (destination / "0.orig").is_dir():
@@ -95,7 +98,7 @@ def copy_case(source: Path, destination: Path) -> Path:
 def tutorial(tmp_path: Path):
     """Factory: a fresh copy of a tutorial (in its suite variant), meshed and initialised."""
     def make(name: str, **settings: object) -> Path:
-        return study.prepare(TUTORIALS / name, tmp_path / name,
-                             {**SUITE_SETTINGS.get(name, {}),
-                              **{key: str(value) for key, value in settings.items()}})
+        return prepare(TUTORIALS / name, tmp_path / name,
+                       {**SUITE_SETTINGS.get(name, {}),
+                        **{key: str(value) for key, value in settings.items()}})
     return make

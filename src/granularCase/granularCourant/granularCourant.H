@@ -56,7 +56,7 @@ Description
     granular phase, which the implicit viscous stress does not need (see the
     solver's Description).
 
-    Test: validation/tests/test_time_step.py (the log and courant.dat name
+    Test: validation/tests/library/test_time_step.py (the log and courant.dat name
     the cells that set the step and the step follows the limits exactly;
     the granular limit keeps a collapse's front and height within 1 %; the
     chute's air stays bounded under a large maxAmbientCo with the

@@ -15,7 +15,7 @@ Description
     from a time whose folder already holds <file>.dat (an earlier run from
     the same time, killed before its next write) writes <file>_<time>.dat
     beside it instead of overwriting it. The readers of the series
-    (granular_validation.foamio.read_time_series) join the files of every
+    (granular_validation.core.foamio.read_time_series) join the files of every
     start time, a later run's rows replacing the earlier ones from its
     first time on.
 

@@ -45,7 +45,7 @@ Description
     face's own shear rate, mu(I) p/gammaDot, would make the wall stress
     mu(I) p whatever the slip. It also needs the granularRheology's pGrain.
 
-    Tested (validation/tests/test_coulomb_wall.py): a plug on a frictionless
+    Tested (validation/tests/library/test_coulomb_wall.py): a plug on a frictionless
     bed between two such walls slides with the acceleration of its momentum
     balance, g (rho'/rho)(sin(theta) - muW cos(theta) H/W), within 4e-4 for
     muW = 0.1, and is held when muW > W tan(theta)/H.

@@ -66,7 +66,7 @@ Usage
     the case's constant/g.
 
     The collapse tutorial (tutorials/granularInterFoam/columnCollapse) and
-    validation/tests/test_collapse.py use it.
+    validation/tests/cases/test_collapse.py use it.
 
 SourceFiles
     depositProfile.C

@@ -91,7 +91,7 @@ Description
     the linear (or Jop-Pouliquen) law, whatever the frictionLaw's other
     models; the solid fraction is constant (no dilatancy).
 
-    Tests: validation/tests/test_nonlocal.py (homogeneous shear, the A -> 0
+    Tests: validation/tests/library/test_nonlocal.py (homogeneous shear, the A -> 0
     limit, h_stop, creep, the heap flow's tail).
 
 Usage

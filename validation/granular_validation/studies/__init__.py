@@ -1,0 +1,19 @@
+"""The parameter studies, each a set of variants of a tutorial run on
+:mod:`granular_validation.core.run` and evaluated by its case's validation
+(``granular-validate study NAME``, ``scripts/*-study``):
+
+* :mod:`~granular_validation.studies.convergence` -- the inclined plane's mesh convergence;
+* :mod:`~granular_validation.studies.flow_rule` -- the flow rule over theta and h, local
+  and nonlocal (the thick-layer limit);
+* :mod:`~granular_validation.studies.heap_study` -- the heap flow's flowing depth over W
+  and theta;
+* :mod:`~granular_validation.studies.chute_study` -- chute flows over theta and q;
+* :mod:`~granular_validation.studies.collapse_study` -- column collapses over a, the mesh,
+  the cap and the models;
+* :mod:`~granular_validation.studies.silo_study` -- silo discharges over the orifice
+  (Beverloo), the mesh, the fill and the full width;
+* :mod:`~granular_validation.studies.creep` -- the nonlocal creep length and the heap
+  flow's Airy tail over the mesh;
+* :mod:`~granular_validation.studies.hstop_study` -- the nonlocal h_stop by bisection over
+  theta, the mesh and t0.
+"""
