@@ -333,7 +333,7 @@ def plot_mu_phi(points: pd.DataFrame, fits: dict[str, calibration.Fit],
                 incline: pd.DataFrame, out: Path) -> list[Path]:
     from ..plots import style
     import matplotlib.pyplot as plt
-    paths = []
+    saved = []
     I = np.geomspace(min(1e-3, points["I"].min()), max(1.0, points["I"].max()), 200)
     fig, ax = plt.subplots(figsize=(6.0, 4.2))
     ax.errorbar(points["I"], points["mu"], xerr=points["I_err"], yerr=points["mu_err"],
@@ -358,7 +358,7 @@ def plot_mu_phi(points: pd.DataFrame, fits: dict[str, calibration.Fit],
     ax.set_xlabel("$I$")
     ax.set_ylabel("$\\mu = \\tau / P$")
     ax.legend(fontsize=6.5, loc="upper left")
-    paths.append(style.save(fig, out / "dem-muI.png"))
+    saved.append(style.save(fig, out / "dem-muI.png"))
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(5.0, 3.6))
@@ -371,9 +371,9 @@ def plot_mu_phi(points: pd.DataFrame, fits: dict[str, calibration.Fit],
     ax.set_xlabel("$I$")
     ax.set_ylabel("$\\phi$")
     ax.legend(fontsize=7)
-    paths.append(style.save(fig, out / "dem-phiI.png"))
+    saved.append(style.save(fig, out / "dem-phiI.png"))
     plt.close(fig)
-    return paths
+    return saved
 
 
 def plot_profiles(profiles: dict[str, dem.InclineProfiles],

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import TUTORIALS, copy_case, run, set_entry
+from granular_validation import cases
 from granular_validation.cases import silo
 from granular_validation.core import foamio
 from granular_validation.core.run import RUN_OUTPUTS, prepare
@@ -72,7 +73,7 @@ def test_reduced_silo_discharges_steadily_and_conserves_mass(serial_run: Path) -
     assert 0.9 < result.Q_normalised < 1.8, result
     assert all(c.passed for c in silo.checks(r, result))
     # The validation step writes its report and figures
-    assert silo.main([str(serial_run)]) == 0
+    assert cases.main("silo", [str(serial_run)]) == 0
     for name in ("report.md", "checks.csv", "history.csv", "discharge.png", "discharge.pdf",
                  "flow.png", "flow.pdf"):
         assert (serial_run / "validation" / name).is_file(), name
