@@ -145,7 +145,7 @@ Foam::scalar Foam::granularInput::coefficientList::get
     const declaration& c = lookup(key);
     return granularInput::get
     (
-        dict, c.name, c.dims, c.meaning + " " + of, c.allowed
+        dict, c.name, c.dims, c.meaning + " " + of, allowedIn(dict, c)
     );
 }
 
@@ -176,7 +176,10 @@ Foam::scalar Foam::granularInput::coefficientList::getAs
 ) const
 {
     const declaration& c = lookup(key);
-    return granularInput::get(dict, entryKey, c.dims, c.meaning, c.allowed);
+    return granularInput::get
+    (
+        dict, entryKey, c.dims, c.meaning, allowedIn(dict, c)
+    );
 }
 
 
