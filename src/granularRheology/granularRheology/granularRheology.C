@@ -231,6 +231,7 @@ void Foam::granularRheology::updateStatistics()
     const scalarField& p = pGrain_.primitiveField();
 
     label n = 0, nCap = 0, nPMin = 0, nYielded = 0, nNaN = 0;
+    label nLow = 0, nHigh = 0;
     scalar maxI = 0, maxEta = 0;
 
     forAll(eta, celli)
@@ -251,7 +252,18 @@ void Foam::granularRheology::updateStatistics()
             ++nNaN;
             continue;
         }
-        if (eta[celli] >= etaMax_*(1 - SMALL)) ++nCap;
+        if (eta[celli] >= etaMax_*(1 - SMALL))
+        {
+            ++nCap;
+        }
+        else if (I_[celli] <= wellPosed_.first())
+        {
+            ++nLow;
+        }
+        else if (I_[celli] >= wellPosed_.second())
+        {
+            ++nHigh;
+        }
         if (p[celli] <= pMin_) ++nPMin;
         if (yielded_[celli] > 0.5) ++nYielded;
         maxI = max(maxI, I_[celli]);
@@ -263,6 +275,8 @@ void Foam::granularRheology::updateStatistics()
     reduce(nPMin, sumOp<label>());
     reduce(nYielded, sumOp<label>());
     reduce(nNaN, sumOp<label>());
+    reduce(nLow, sumOp<label>());
+    reduce(nHigh, sumOp<label>());
     reduce(maxI, maxOp<scalar>());
     reduce(maxEta, maxOp<scalar>());
     if (nNaN)
@@ -275,6 +289,8 @@ void Foam::granularRheology::updateStatistics()
     stats_.capFraction = nCap*norm;
     stats_.pMinFraction = nPMin*norm;
     stats_.yieldedFraction = nYielded*norm;
+    stats_.illPosedLowFraction = nLow*norm;
+    stats_.illPosedHighFraction = nHigh*norm;
     stats_.maxI = maxI;
     stats_.maxEta = maxEta;
 }
@@ -417,6 +433,7 @@ void Foam::granularRheology::rheologyKeywords
 void Foam::granularRheology::construct(const dictionary& dict)
 {
     readModel(dict);
+    wellPosed_ = wellPosedRange();
     writeSummary(Info);
     correct();
 }
@@ -442,6 +459,7 @@ Foam::granularRheology::granularRheology
     pAmbient_(0),
     pName_("p"),
     ghName_("gh"),
+    wellPosed_(0, GREAT),
     U_(U),
     alphaName_(alphaName),
     frictionLaw_(nullptr),
@@ -800,6 +818,12 @@ const Foam::granularRheology& Foam::granularRheology::lookup
 }
 
 
+Foam::Pair<Foam::scalar> Foam::granularRheology::wellPosedRange() const
+{
+    return frictionLaw_->wellPosedRange();
+}
+
+
 Foam::wordList Foam::granularRheology::keywords()
 {
     DynamicList<word> names({"rheology", "frictionLaw", "regularisation"});
@@ -813,6 +837,7 @@ bool Foam::granularRheology::read(const dictionary& dict)
 {
     readShared(dict, type());
     readModel(dict);
+    wellPosed_ = wellPosedRange();
     writeSummary(Info);
     return true;
 }
@@ -829,7 +854,13 @@ void Foam::granularRheology::writeSummary(Ostream& os) const
     frictionLaw_->write(os);
     const Pair<scalar> wp = frictionLaw_->wellPosedRange();
     os  << nl << "    well posed for  " << wp.first() << " < I < "
-        << wp.second() << nl
+        << wp.second() << " (the friction law";
+    if (wellPosed_ != wp)
+    {
+        os  << "; the rheology: " << wellPosed_.first() << " < I < "
+            << wellPosed_.second();
+    }
+    os  << ")" << nl
         << "    regularisation  ";
     regularisation_->write(os);
     os  << nl

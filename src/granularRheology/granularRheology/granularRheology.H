@@ -145,6 +145,11 @@ public:
         scalar pMinFraction = 0;
         //- Fraction of them that are yielded
         scalar yieldedFraction = 0;
+        //- Fractions of them, not capped at etaMax, whose I lies below and
+        //  above the rheology's well-posed interval (wellPosedRange()): a
+        //  capped cell is a Newtonian fluid of viscosity etaMax
+        scalar illPosedLowFraction = 0;
+        scalar illPosedHighFraction = 0;
         scalar maxI = 0;
         scalar maxEta = 0;
     };
@@ -172,6 +177,9 @@ private:
         word ghName_;
 
         statistics stats_;
+
+        //- The well-posed interval of I, when read
+        Pair<scalar> wellPosed_;
 
 
     // Private Member Functions
@@ -506,6 +514,13 @@ public:
 
             //- Its values on a patch
             tmp<scalarField> nu(const label patchi) const;
+
+            //- The interval of I where the rheology's equations of motion
+            //  are well posed: the friction law's, where the linearised
+            //  incompressible mu(I) equations damp every short wave (Barker,
+            //  Schaeffer, Bohorquez & Gray, JFM 2015). A rheology that
+            //  damps them otherwise widens it
+            virtual Pair<scalar> wellPosedRange() const;
 
             //- The largest time step the rheology's own dynamics allow
             //  (GREAT: none; nonlocalFluidity: its relaxation time t0),

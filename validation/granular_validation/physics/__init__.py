@@ -16,6 +16,8 @@
   its fit;
 * :mod:`~granular_validation.physics.runout` -- the run-out laws of a column collapse: the
   quasi-2D channels of Lube et al. (2005), the axisymmetric collapses of Lube et al. (2004);
+* :mod:`~granular_validation.physics.well_posedness` -- the short-wave dispersion relation
+  of a sheared layer (Barker et al. 2015) for the local laws and the nonlocal fluidity;
 * :mod:`~granular_validation.physics.numerics` -- the array helpers and the bisection they
   share (no scipy).
 

@@ -630,3 +630,31 @@ def plot_collapse_yielded(maps: Sequence[tuple[float, np.ndarray, np.ndarray]], 
     if title:
         fig.suptitle(title, fontsize="medium")
     return style.save(fig, path)
+
+
+def plot_growth_rates(series: Mapping[str, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                                 float]],
+                      path: PathLike, title: str = "") -> Path:
+    """The growth rates of short waves (``series``: label to |k|, the measured rate, the
+    theory's, the viscous rate eta k^2/rho and the theory's F): left, the rate over the
+    viscous rate against |k| with the theory's -F (dashed), on a symmetric-log axis
+    (above 0: growth); right, |sigma| against |k| (filled: growth, open: decay) with the
+    theory's (dashed, as k^2)."""
+    fig, axes = style.figure(2, width=5.0, height=4.0)
+    for i, (label, (k, sigma, theory, viscous, F)) in enumerate(series.items()):
+        c = style.colour(i)
+        axes[0].plot(k, sigma / viscous, "o", color=c, label=label)
+        axes[0].axhline(-F, color=c, lw=1, ls="--")
+        grow = sigma > 0
+        axes[1].plot(k[grow], sigma[grow], "o", color=c, label=label)
+        axes[1].plot(k[~grow], -sigma[~grow], "o", mfc="none", color=c)
+        axes[1].plot(k, np.abs(theory), "--x", lw=1, ms=5, color=c)
+    axes[0].axhline(0, color="k", lw=0.5)
+    axes[0].set_yscale("symlog", linthresh=1e-3, linscale=0.5)
+    axes[0].set_ylabel(r"$\sigma\,\rho/(\eta k^2)$ (dashed: theory $-F$)")
+    axes[1].set_yscale("log")
+    axes[1].set_ylabel(r"$|\sigma|$ [1/s] at mid-depth (open: decay; x: theory)")
+    for ax in axes:
+        ax.set_xscale("log")
+        ax.set_xlabel("|k| [1/m]")
+    return style.finish(fig, axes, path, title)

@@ -20,5 +20,8 @@
 * :mod:`~granular_validation.studies.creep` -- the nonlocal creep length and the heap
   flow's Airy tail over the mesh;
 * :mod:`~granular_validation.studies.hstop_study` -- the nonlocal h_stop by bisection over
-  theta, the mesh and t0.
+  theta, the mesh and t0;
+* :mod:`~granular_validation.studies.well_posedness_study` -- the growth rate of short
+  waves on a steady layer against the dispersion relation, three rheologies, low and
+  high I.
 """

@@ -34,7 +34,7 @@ PROGRESS = re.compile(r"^Progress: t = (\S+) of (\S+) s \((\S+) %\), wall (\S+) 
 
 #: Columns of granularDiagnostics.dat
 DAT_COLUMNS = ("time", "volume", "kineticEnergy", "maxMagU", "yieldedFraction", "capFraction",
-               "pMinFraction", "maxI", "deltaT")
+               "pMinFraction", "maxI", "deltaT", "illPosedLowFraction", "illPosedHighFraction")
 
 #: The .dat file prints the diagnostics with 12 significant digits (the log with the
 #: tutorial's writePrecision, 17): equal to those digits
@@ -137,7 +137,8 @@ def watch(case: Path) -> dict[str, np.ndarray]:
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
     analyzed = case / "log.granularInterFoam.analyzed"
     data = {}
-    for name in ("granularvolume", "granularmotion", "granularrheology", "granularprogress"):
+    for name in ("granularvolume", "granularmotion", "granularrheology",
+                 "granularwellposedness", "granularprogress"):
         files = list(analyzed.glob(f"custom*_{name}"))
         assert len(files) == 1, f"PyFoam wrote no data of {name}: {sorted(analyzed.iterdir())}"
         data[name] = np.loadtxt(files[0], ndmin=2)
@@ -154,7 +155,8 @@ def test_custom_regexp_extracts_diagnostics(every_step: Path) -> None:
 
     expected = {"granularvolume": ["volume"],
                 "granularmotion": ["kineticEnergy", "maxMagU"],
-                "granularrheology": ["yieldedFraction", "capFraction", "pMinFraction", "maxI"]}
+                "granularrheology": ["yieldedFraction", "capFraction", "pMinFraction", "maxI"],
+                "granularwellposedness": ["illPosedLowFraction", "illPosedHighFraction"]}
     for plot, names in expected.items():
         values = plots[plot]
         assert values.shape[0] == steps, plot

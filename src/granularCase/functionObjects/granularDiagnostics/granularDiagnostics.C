@@ -33,6 +33,10 @@ namespace functionObjects
 }
 
 
+const Foam::scalar
+Foam::functionObjects::granularDiagnostics::illPosedWarning = 0.01;
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::labelList
@@ -72,9 +76,12 @@ void Foam::functionObjects::granularDiagnostics::openFiles()
             << "# Granular phase " << alphaName_
             << ": volume [m3], kinetic energy [J], max |U| [m/s] of cells"
             << " with alpha >= 0.5, fractions of them yielded, capped at"
-            << " etaMax, floored at pMin; max I" << nl
+            << " etaMax, floored at pMin; max I; time step [s]; fractions"
+            << " of them, not capped, below and above the well-posed range "
+            << wellPosed_.first() << " < I < " << wellPosed_.second() << nl
             << "# Time\tvolume\tkineticEnergy\tmaxMagU\tyieldedFraction"
-            << "\tcapFraction\tpMinFraction\tmaxI\tdeltaT" << endl;
+            << "\tcapFraction\tpMinFraction\tmaxI\tdeltaT"
+            << "\tillPosedLowFraction\tillPosedHighFraction" << endl;
     }
 
     if (Pstream::master() && openPatches_.size())
@@ -119,8 +126,11 @@ void Foam::functionObjects::granularDiagnostics::writeDiagnostics()
     }
     maxMagU = Foam::sqrt(returnReduce(maxMagU, maxOp<scalar>()));
 
-    const granularRheology::statistics& st =
-        granularRheology::lookup(mesh_, alphaName_).stats();
+    const granularRheology& rheology =
+        granularRheology::lookup(mesh_, alphaName_);
+    const granularRheology::statistics& st = rheology.stats();
+    const scalar illPosed =
+        st.illPosedLowFraction + st.illPosedHighFraction;
 
     Info<< "Granular phase: volume = " << volume
         << " (relative change " << (volume - volume0_)/max(volume0_, VSMALL)
@@ -129,7 +139,29 @@ void Foam::functionObjects::granularDiagnostics::writeDiagnostics()
         << "    yielded " << st.yieldedFraction
         << ", capped " << st.capFraction
         << ", at pMin " << st.pMinFraction
-        << ", max I " << st.maxI << endl;
+        << ", max I " << st.maxI << nl
+        << "    ill posed: I below " << wellPosed_.first() << ' '
+        << st.illPosedLowFraction << ", above " << wellPosed_.second()
+        << ' ' << st.illPosedHighFraction << endl;
+
+    if (!illPosedWarned_ && illPosed > illPosedWarning)
+    {
+        illPosedWarned_ = true;
+        WarningInFunction
+            << "At time " << time_.timeName() << ", " << 100*illPosed
+            << " % of the granular cells not capped at etaMax ("
+            << 100*st.illPosedLowFraction << " % at low I, "
+            << 100*st.illPosedHighFraction << " % at high I) lie outside "
+            << wellPosed_.first() << " < I < " << wellPosed_.second()
+            << ", where the " << rheology.law().type() << " law of the "
+            << rheology.type() << " rheology is well posed (Barker et al.,"
+            << " JFM 2015): there short waves grow the faster the finer the"
+            << " mesh, and the answer need not converge with it. The"
+            << " BarkerGray law and the nonlocalFluidity rheology are well"
+            << " posed over a wider range. Warned once; the shares of every"
+            << " step are in postProcessing/" << name()
+            << "/granularDiagnostics.dat" << endl;
+    }
 
     if (diagnosticsFile_.valid())
     {
@@ -137,7 +169,9 @@ void Foam::functionObjects::granularDiagnostics::writeDiagnostics()
             << time_.value() << tab << volume << tab << kineticEnergy
             << tab << maxMagU << tab << st.yieldedFraction
             << tab << st.capFraction << tab << st.pMinFraction
-            << tab << st.maxI << tab << time_.deltaTValue() << endl;
+            << tab << st.maxI << tab << time_.deltaTValue()
+            << tab << st.illPosedLowFraction
+            << tab << st.illPosedHighFraction << endl;
     }
 }
 
@@ -223,6 +257,8 @@ Foam::functionObjects::granularDiagnostics::granularDiagnostics
     fvMeshFunctionObject(name, runTime, dict),
     alphaName_(),
     volume0_(0),
+    wellPosed_(0, GREAT),
+    illPosedWarned_(false),
     openPatches_(openPatches()),
     wallShearStress_
     (
@@ -254,6 +290,8 @@ Foam::functionObjects::granularDiagnostics::granularDiagnostics
     }
 
     read(dict);
+
+    wellPosed_ = granularRheology::lookup(mesh_, alphaName_).wellPosedRange();
 
     volume0_ = gSum
     (

@@ -73,6 +73,7 @@ SourceFiles
 #include "volFields.H"
 #include "OFstream.H"
 #include "labelList.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -96,6 +97,12 @@ class granularDiagnostics
 
         //- The granular volume at the start
         scalar volume0_;
+
+        //- The rheology's well-posed interval of I
+        Pair<scalar> wellPosed_;
+
+        //- Whether the log has warned of ill-posed cells
+        bool illPosedWarned_;
 
         //- The patches the fluxes are written for
         labelList openPatches_;
@@ -132,6 +139,11 @@ class granularDiagnostics
 
 
 public:
+
+    //- Share of the counted cells outside the well-posed range above which
+    //  the log warns, once
+    static const scalar illPosedWarning;
+
 
     //- Runtime type information
     TypeName("granularDiagnostics");

@@ -461,6 +461,17 @@ void Foam::granularRheologies::nonlocalFluidity::readModel
 }
 
 
+Foam::Pair<Foam::scalar>
+Foam::granularRheologies::nonlocalFluidity::wellPosedRange() const
+{
+    if (A_ > 0)
+    {
+        return Pair<scalar>(0, GREAT);
+    }
+    return granularRheology::wellPosedRange();
+}
+
+
 void Foam::granularRheologies::nonlocalFluidity::writeModelSummary
 (
     Ostream& os

@@ -306,6 +306,13 @@ public:
 
         virtual tmp<surfaceScalarField> etaFace() const override;
 
+        //- Every I when A > 0: a short wave of the fluidity decays at the
+        //  rate A^2 d^2 k^2/t0 of its diffusion, so that the stress of the
+        //  wave is p/g times its strain rate, a Newtonian response (the
+        //  linearisation of Barker et al., JFM 2015, with this stress);
+        //  with A = 0 the friction law's
+        virtual Pair<scalar> wellPosedRange() const override;
+
         //- The relaxation time t0: steps above it oscillated
         virtual scalar maxDeltaT() const override
         {
