@@ -66,7 +66,8 @@ class Command:
 #: The modules whose main parses its command line with argparse
 ARGPARSE_MODULES = {"core.rules_docs", "studies.flow_rule", "studies.collapse_study",
                     "studies.axisymmetric_collapse_study", "studies.channel_collapse_study",
-                    "studies.creep", "studies.well_posedness_study", "dem.study",
+                    "studies.creep", "studies.well_posedness_study",
+                    "studies.law_convergence", "dem.study",
                     "qa.mutation", "qa.faults", "qa.reliability", "render", "dem.runs"}
 
 #: The parameter studies by name (``study NAME``)
@@ -89,6 +90,8 @@ STUDIES: dict[str, Command] = {
     "hstop": Command("the nonlocal h_stop over theta, the mesh and t0", "studies.hstop_study"),
     "well_posedness": Command("the growth of short waves on a layer against the dispersion "
                               "relation, three rheologies", "studies.well_posedness_study"),
+    "law_convergence": Command("the chute and the collapse over the mesh with the "
+                               "Jop-Pouliquen and Barker-Gray laws", "studies.law_convergence"),
     "dem": Command("the DEM calibration: runs, fits, continuum predictions", "dem.study"),
 }
 

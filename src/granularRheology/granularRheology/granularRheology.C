@@ -824,6 +824,20 @@ Foam::Pair<Foam::scalar> Foam::granularRheology::wellPosedRange() const
 }
 
 
+Foam::Ostream& Foam::granularRheology::writeRange
+(
+    Ostream& os,
+    const Pair<scalar>& range
+)
+{
+    if (range.second() <= range.first())
+    {
+        return os << "no I";
+    }
+    return os << range.first() << " < I < " << range.second();
+}
+
+
 Foam::wordList Foam::granularRheology::keywords()
 {
     DynamicList<word> names({"rheology", "frictionLaw", "regularisation"});
@@ -853,12 +867,10 @@ void Foam::granularRheology::writeSummary(Ostream& os) const
     os  << "    friction law    ";
     frictionLaw_->write(os);
     const Pair<scalar> wp = frictionLaw_->wellPosedRange();
-    os  << nl << "    well posed for  " << wp.first() << " < I < "
-        << wp.second() << " (the friction law";
+    writeRange(os << nl << "    well posed for  ", wp) << " (the friction law";
     if (wellPosed_ != wp)
     {
-        os  << "; the rheology: " << wellPosed_.first() << " < I < "
-            << wellPosed_.second();
+        writeRange(os << "; the rheology: ", wellPosed_);
     }
     os  << ")" << nl
         << "    regularisation  ";

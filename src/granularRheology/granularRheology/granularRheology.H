@@ -146,8 +146,9 @@ public:
         //- Fraction of them that are yielded
         scalar yieldedFraction = 0;
         //- Fractions of them, not capped at etaMax, whose I lies below and
-        //  above the rheology's well-posed interval (wellPosedRange()): a
-        //  capped cell is a Newtonian fluid of viscosity etaMax
+        //  above the rheology's well-posed interval (wellPosedRange(); all
+        //  above where it is empty): a capped cell is a Newtonian fluid of
+        //  viscosity etaMax
         scalar illPosedLowFraction = 0;
         scalar illPosedHighFraction = 0;
         scalar maxI = 0;
@@ -521,6 +522,10 @@ public:
             //  Schaeffer, Bohorquez & Gray, JFM 2015). A rheology that
             //  damps them otherwise widens it
             virtual Pair<scalar> wellPosedRange() const;
+
+            //- Write "a < I < b", or "no I" where the interval is empty (a
+            //  law whose criterion is positive at every I)
+            static Ostream& writeRange(Ostream& os, const Pair<scalar>& range);
 
             //- The largest time step the rheology's own dynamics allow
             //  (GREAT: none; nonlocalFluidity: its relaxation time t0),

@@ -23,5 +23,7 @@
   theta, the mesh and t0;
 * :mod:`~granular_validation.studies.well_posedness_study` -- the growth rate of short
   waves on a steady layer against the dispersion relation, three rheologies, low and
-  high I.
+  high I;
+* :mod:`~granular_validation.studies.law_convergence` -- the chute and the column collapse
+  over the mesh with the Jop-Pouliquen and Barker-Gray laws, and the ill-posed shares.
 """

@@ -9,9 +9,10 @@ import math
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from granular_validation.core import foamio
+from granular_validation.core import foamio, paths
 from granular_validation.core.run import prepare, run_solver
 from granular_validation.physics.friction import JopLaw, well_posed_range
 from granular_validation.studies import well_posedness_study as study
@@ -137,7 +138,7 @@ def test_diagnostics_report_the_share_outside_the_well_posed_range(
         assert low.min() == pytest.approx(1.0)
         assert warnings == 1
         assert "JopPouliquen law of the localMuI rheology" in log
-        assert "0.0193" in log.split("lie outside")[1][:40]
+        assert "0.0193" in log.split("lie outside")[1][:200]
     else:
         assert (low == 0).all()
         if law != "JopPouliquen":
@@ -148,3 +149,49 @@ def test_diagnostics_report_the_share_outside_the_well_posed_range(
             started = diag[diag["illPosedLowFraction"] > 0.01]["Time"]
             assert at == pytest.approx(started.iloc[0], rel=1e-6)
             assert started.iloc[-1] < 1.5
+
+
+@pytest.mark.parametrize("header, interval", [
+    ("# Granular phase alpha.grains: ...; fractions of them, not capped, below and above the "
+     "well-posed range 0.0136 < I < 1.81 (all above where it is empty)", (0.0136, 1.81)),
+    ("# Granular phase alpha.grains: ...; fractions of them, not capped, below and above the "
+     "well-posed range no I (all above where it is empty)", (0.0, 0.0)),
+])
+def test_law_convergence_reads_the_interval_of_the_diagnostics(tmp_path: Path, header: str,
+                                                               interval: tuple) -> None:
+    """The convergence study reads the law's interval from the diagnostics' header, also
+    for a law well posed at no I (the chute's Jop-Pouliquen law, mus 0.54, mu2 0.68)."""
+    from granular_validation.studies import law_convergence
+
+    folder = tmp_path / "postProcessing" / "granularDiagnostics" / "0"
+    folder.mkdir(parents=True)
+    (folder / "granularDiagnostics.dat").write_text(
+        header + "\n# Time\tvolume\n0.1\t1\n")
+    assert law_convergence.well_posed_interval(tmp_path) == pytest.approx(interval)
+
+
+def test_chute_law_is_well_posed_at_no_inertial_number() -> None:
+    """The chute tutorial's mu(I) (Holyoake & McElwaine's fit) has C > 0 at every I: no
+    well-posed interval, as the diagnostics report it."""
+    from granular_validation.physics.friction import well_posedness_criterion
+
+    settings = study.read_case_settings(paths.TUTORIALS_DIR / "holyoakeChute38")
+    law = JopLaw(*(float(settings[k]) for k in ("mus", "mu2", "I0")))
+    I = np.geomspace(1e-8, 1e4, 2000)
+    assert (well_posedness_criterion(I, law.mu, law.dmu) > 0.1).all()
+
+
+def test_law_convergence_changes_between_meshes() -> None:
+    import pandas as pd
+
+    from granular_validation.studies import law_convergence
+
+    table = pd.DataFrame({"tutorial": ["columnCollapse"] * 3, "law": ["JP"] * 3,
+                          "mesh": ["L0over31", "L0over16", "L0over22"],
+                          "cells": [87668, 23296, 44044]})
+    for answer in law_convergence.ANSWERS["columnCollapse"]:
+        table[answer] = [1.2, 1.0, 1.1]
+    changes = law_convergence.mesh_changes(table)
+    assert list(changes.meshes) == ["L0over16 -> L0over22", "L0over22 -> L0over31"]
+    first = law_convergence.ANSWERS["columnCollapse"][0]
+    assert changes[first].to_numpy() == pytest.approx([0.1, 1.2 / 1.1 - 1])

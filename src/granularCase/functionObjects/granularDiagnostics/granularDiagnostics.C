@@ -77,8 +77,9 @@ void Foam::functionObjects::granularDiagnostics::openFiles()
             << ": volume [m3], kinetic energy [J], max |U| [m/s] of cells"
             << " with alpha >= 0.5, fractions of them yielded, capped at"
             << " etaMax, floored at pMin; max I; time step [s]; fractions"
-            << " of them, not capped, below and above the well-posed range "
-            << wellPosed_.first() << " < I < " << wellPosed_.second() << nl
+            << " of them, not capped, below and above the well-posed range ";
+        granularRheology::writeRange(diagnosticsFile_(), wellPosed_)
+            << " (all above where it is empty)" << nl
             << "# Time\tvolume\tkineticEnergy\tmaxMagU\tyieldedFraction"
             << "\tcapFraction\tpMinFraction\tmaxI\tdeltaT"
             << "\tillPosedLowFraction\tillPosedHighFraction" << endl;
@@ -147,17 +148,17 @@ void Foam::functionObjects::granularDiagnostics::writeDiagnostics()
     if (!illPosedWarned_ && illPosed > illPosedWarning)
     {
         illPosedWarned_ = true;
-        WarningInFunction
-            << "At time " << time_.timeName() << ", " << 100*illPosed
+        OSstream& os = WarningInFunction;
+        os  << "At time " << time_.timeName() << ", " << 100*illPosed
             << " % of the granular cells not capped at etaMax ("
             << 100*st.illPosedLowFraction << " % at low I, "
-            << 100*st.illPosedHighFraction << " % at high I) lie outside "
-            << wellPosed_.first() << " < I < " << wellPosed_.second()
-            << ", where the " << rheology.law().type() << " law of the "
-            << rheology.type() << " rheology is well posed (Barker et al.,"
-            << " JFM 2015): there short waves grow the faster the finer the"
-            << " mesh, and the answer need not converge with it. The"
-            << " BarkerGray law and the nonlocalFluidity rheology are well"
+            << 100*st.illPosedHighFraction << " % at high I) lie outside"
+            << " the range of I where the " << rheology.law().type()
+            << " law of the " << rheology.type() << " rheology is well posed (";
+        granularRheology::writeRange(os, wellPosed_)
+            << "; Barker et al., JFM 2015): there short waves grow the faster"
+            << " the finer the mesh, and the answer need not converge with it."
+            << " The BarkerGray law and the nonlocalFluidity rheology are well"
             << " posed over a wider range. Warned once; the shares of every"
             << " step are in postProcessing/" << name()
             << "/granularDiagnostics.dat" << endl;

@@ -18,9 +18,14 @@ Description
       volume V = sum(alpha V_c), its kinetic energy
       E = 1/2 rho_g sum(alpha |U|^2 V_c), the largest |U| of the cells with
       alpha >= 0.5, the fractions of those cells that are yielded, capped at
-      etaMax and floored at pMin, the largest I (the rheology's statistics)
-      and the time step; the log gives the same with the relative change of
-      V since the start;
+      etaMax and floored at pMin, the largest I (the rheology's statistics),
+      the time step, and the fractions of them, not capped, whose I lies
+      below and above the rheology's well-posed interval
+      (granularRheology::wellPosedRange(); Barker, Schaeffer, Bohorquez &
+      Gray, JFM 2015; every cell counts as above for a law well posed at no
+      I); the log gives the same with the relative change of V since the
+      start, and warns once when more than 1 % of the cells are outside
+      that interval, naming the law and the interval;
     - patchFluxes.dat beside it: the granular volume flux sum(alphaPhi) out
       through each open patch (not wall, coupled, empty, symmetry or
       wedge), negative inwards, from the MULES flux of the step
