@@ -15,6 +15,8 @@ License
 #include "OSspecific.H"
 
 #include <csignal>
+#include <cstdlib>
+#include <iostream>
 #include <fstream>
 #include <string>
 #include <sys/resource.h>
@@ -102,12 +104,37 @@ void Foam::writeGuard::stopOnProblems
         }
     }
 
-    FatalErrorInFunction
-        << "Could not write time " << time << ":" << nl << what.c_str()
-        << "    The disk is full or a file-size limit was reached. Free space"
-        << " (or raise the limit), then run again: the run resumes from the"
-        << " latest complete time, and time " << time << " is moved aside."
-        << exit(FatalError);
+    const std::string message
+    (
+        "Could not write time " + time + ":\n" + what
+      + "    The disk is full or a file-size limit was reached. Free space"
+        " (or raise the limit), then run again: the run resumes from the"
+        " latest complete time, and time " + time + " is moved aside."
+    );
+
+    // The log may be on the full disk too: OpenFOAM's error stream then
+    // fails in the middle of the message and reports that failure through
+    // itself again, until the stack overflows (a segmentation fault instead
+    // of exit 1). The message goes out through the C++ streams, which only
+    // fail, and the run stops as FatalError stops it
+    if (Pstream::master())
+    {
+        std::cout.flush();
+        std::cout
+            << "\n\n--> FOAM FATAL ERROR: \n" << message
+            << "\n\n    From function void Foam::writeGuard::stopOnProblems"
+            << "\n\nFOAM exiting\n\n" << std::flush;
+        if (!std::cout.good())
+        {
+            std::cerr << "\n--> FOAM FATAL ERROR: \n" << message << '\n'
+                << std::flush;
+        }
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::exit(1);
+    }
+    std::exit(1);
 }
 
 

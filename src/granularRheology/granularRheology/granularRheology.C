@@ -834,6 +834,10 @@ Foam::Ostream& Foam::granularRheology::writeRange
     {
         return os << "no I";
     }
+    if (range.second() >= GREAT)
+    {
+        return range.first() > 0 ? os << "I > " << range.first() : os << "every I";
+    }
     return os << range.first() << " < I < " << range.second();
 }
 

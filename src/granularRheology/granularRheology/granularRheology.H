@@ -145,10 +145,11 @@ public:
         scalar pMinFraction = 0;
         //- Fraction of them that are yielded
         scalar yieldedFraction = 0;
-        //- Fractions of them, not capped at etaMax, whose I lies below and
-        //  above the rheology's well-posed interval (wellPosedRange(); all
-        //  above where it is empty): a capped cell is a Newtonian fluid of
-        //  viscosity etaMax
+        //- Fractions of them that are not capped at etaMax and whose I
+        //  lies below, and above, the rheology's well-posed interval
+        //  (wellPosedRange(); all above where it is empty): a capped cell
+        //  is a Newtonian fluid of viscosity etaMax. Cells that the
+        //  ChauchatMedale regularisation makes nearly Newtonian still count
         scalar illPosedLowFraction = 0;
         scalar illPosedHighFraction = 0;
         scalar maxI = 0;
@@ -523,8 +524,12 @@ public:
             //  damps them otherwise widens it
             virtual Pair<scalar> wellPosedRange() const;
 
-            //- Write "a < I < b", or "no I" where the interval is empty (a
-            //  law whose criterion is positive at every I)
+            //- The interval of wellPosedRange() as last read
+            const Pair<scalar>& wellPosed() const { return wellPosed_; }
+
+            //- Write "a < I < b" ("I > a", "every I" without an upper bound),
+            //  or "no I" where the interval is empty (a law whose criterion
+            //  is positive at every I)
             static Ostream& writeRange(Ostream& os, const Pair<scalar>& range);
 
             //- The largest time step the rheology's own dynamics allow

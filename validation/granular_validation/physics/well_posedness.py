@@ -15,7 +15,8 @@ the shear flow itself are of lower order: ``sigma/gammaDot = mu (k d)^2 F/(phi I
     F(w) = (1 - mu b s - a c^2)/(1 - mu b s),   s = sin 2w,  c = cos 2w,
 
 with ``eta = mu p/gammaDot`` and ``rho = phi rho_s``. For the local law ``mu(I)``,
-``a = 1 - nu`` and ``b = 1 - nu/2`` with ``nu = I mu'(I)/mu(I)``: then
+``a = 1 - nu`` and ``b = 1 - nu/2`` with ``nu = I mu'(I)/mu(I)``: then, where
+``mu b < 1`` and ``mu b <= 2 a`` (the fastest direction lies inside the quadrant),
 ``min_w F < 0`` exactly where the criterion of Barker et al.,
 ``C = 4 nu^2 - 4 nu + mu^2 (1 - nu/2)^2``, is positive (the equations are ill posed:
 the growth rate increases without bound with k). The derivation is in doc/theory.md
@@ -119,7 +120,8 @@ def bagnold_growth_rate(response: ShortWaveResponse, *, k: npt.ArrayLike, w: flo
 
 def criterion_agrees(law: FrictionLaw, I: float) -> bool:
     """Whether ``min_w F < 0`` at ``I`` exactly when Barker et al.'s criterion is
-    positive (the consistency of this module with :mod:`.friction`)."""
+    positive (the consistency of this module with :mod:`.friction`; it holds where
+    ``mu b < 1`` and ``mu b <= 2 a``)."""
     _, f_min = least_stable_direction(local_response(law, I))
     c = float(well_posedness_criterion(I, law.mu, law.dmu))
     return (f_min < 0) == (c > 0)

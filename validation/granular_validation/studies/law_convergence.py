@@ -21,8 +21,8 @@ time (:func:`granular_validation.core.run.run_variants` with one process), and m
 - ``silo`` (the tutorial as it is; :mod:`granular_validation.cases.silo`): the
   discharge rate Q over its steady window.
 
-For every run, the shares of the granular, uncapped cells whose I lies below and above
-the law's well-posed interval (the last two columns of granularDiagnostics.dat, whose
+For every run, the shares of the granular cells that are not capped and whose I lies
+below, and above, the law's well-posed interval (the last two columns of granularDiagnostics.dat, whose
 header states the interval): their time average (weighted by the step) over the flowing
 phase and their maximum, and whether the log holds the solver's one-time warning
 ("lie outside"). The flowing phase: the chute's averaging window, the collapse from the
@@ -207,7 +207,8 @@ def run_all(out: Path, runs: Sequence[Run], budget: float | None,
 
 @dataclass(frozen=True)
 class IllPosedShares:
-    """The shares of granular uncapped cells outside the well-posed interval."""
+    """The shares of the granular cells that are not capped and outside the well-posed
+    interval."""
 
     interval: tuple[float, float]
     low_mean: float     # time average over the flowing phase
@@ -217,7 +218,7 @@ class IllPosedShares:
     total_max_time: float   # when low + high is largest over the flowing phase [s]
     total_max_run: float    # largest low + high over the whole run
     warned: bool
-    warning: str        # the warning's first sentence (empty without one)
+    warning: str        # the warning up to its range (empty without one)
 
 
 def well_posed_interval(case: Path) -> tuple[float, float]:
@@ -246,7 +247,8 @@ def ill_posed_shares(case: Path, window: tuple[float, float]) -> IllPosedShares:
     high = diag["illPosedHighFraction"].to_numpy(dtype=float)
     inside = (t > window[0]) & (t <= window[1] * (1 + 1e-12))
     if not inside.any():
-        inside = np.ones_like(t, dtype=bool)
+        raise foamio.FoamOutputError(f"{case}: no step of granularDiagnostics.dat in the "
+                                     f"flowing phase {window[0]:g}-{window[1]:g} s")
     w = dt[inside]
     log = solver_log(case)
     text = log.read_text(errors="replace") if log is not None else ""
@@ -258,7 +260,7 @@ def ill_posed_shares(case: Path, window: tuple[float, float]) -> IllPosedShares:
         low_max=float(low[inside].max()), high_max=float(high[inside].max()),
         total_max_time=float(t[inside][np.argmax((low + high)[inside])]),
         total_max_run=float((low + high).max()), warned=bool(lines),
-        warning=lines[0].split(", where")[0] if lines else "")
+        warning=lines[0].split(" lie outside")[0] if lines else "")
 
 
 def share_columns(shares: IllPosedShares) -> dict[str, float | str | bool]:
@@ -414,9 +416,9 @@ def write_summary(out: Path, table: pd.DataFrame, changes: pd.DataFrame) -> None
     report.write_markdown_report(
         out / "law_convergence.md", "Mesh convergence with the Jop-Pouliquen and "
         "Barker-Gray laws", tables=tables,
-        notes=["ill low/high: shares of the granular (alpha >= 0.5), uncapped cells whose I "
-               "is below/above the law's well-posed interval (granularDiagnostics.dat); "
-               "mean: time average over the flowing phase; max: over it, and the total's "
+        notes=["ill low/high: shares of the granular cells (alpha >= 0.5) that are not "
+               "capped and whose I is below/above the law's well-posed interval "
+               "(granularDiagnostics.dat); mean: time average over the flowing phase; max: over it, and the total's "
                "over the whole run.",
                "wall: the solver's ClockTime, serial, one run at a time."])
 

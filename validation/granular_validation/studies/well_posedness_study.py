@@ -16,18 +16,18 @@ Schaeffer, Bohorquez & Gray, JFM 779, 2015):
   rate is steady (after the projection's transient, before the round-off seeded at the
   grid scale, which grows faster still when the law is ill posed, takes over).
 - **Shorter waves on finer meshes**: 5, 10 and 20 wavelengths across h at the same 51
-  cells a wavelength (256, 512, 1024 rows): where the law is ill posed the rate grows
-  as k^2, as the mesh that resolves the wave is refined; where it is well posed every
-  such wave decays. (Seeded white noise was tried: on affordable runs its unstable part,
-  waves of 8 cells and more, grows at about 1 % of the damping of the grid-scale noise,
-  and the noise decayed over the runs on 32 and 64 rows, doc/validation.md.)
+  rows a wavelength (256, 512, 1024 rows; at high I 9, 18 and 36): where the law is ill
+  posed the rate grows as k^2 as the mesh that resolves the wave is refined; where it is
+  well posed every such wave decays. :func:`fixed_mesh_runs` shortens the wave on one
+  mesh of 512 rows instead (102 to 13 rows a wavelength).
 
 The time step is a fraction ``DT_FRACTION`` of the viscous time ``rho/(eta k^2)`` of the
 shortest wave measured: the solver lags the viscosity by a step, and the ill-posed
 growth is a small difference (a few %) of viscous terms of order one.
 
-``main`` writes ``modes.csv``, ``growthRate.png/.pdf`` and
-``wellPosedness.md`` in OUT; ``--doc`` copies the figure and tables to doc/.
+``main`` writes ``modes.csv``, ``fixedMesh.csv``, ``growthRate.png``, ``fixedMesh.png`` (and
+PDFs) and ``wellPosedness.md`` in OUT; ``--doc`` also writes the two figures in doc/
+(``wellPosedness-growthRate.png``, ``wellPosedness-fixedMesh.png``).
 """
 
 from __future__ import annotations
@@ -153,8 +153,11 @@ def case_settings(case: GrowthCase, base: dict[str, float | str]) -> dict[str, s
 
 
 def _tight_solvers(run: Path) -> None:
-    """Converged pressure and velocity solves: the waves start at 1e-4 of the flow."""
+    """Converged pressure and velocity solves: the waves start at 1e-4 of the flow
+    (p_rghFinal is its own entry once the file has been rewritten)."""
     for key, value in (("solvers/p_rgh/tolerance", "1e-13"), ("solvers/p_rgh/relTol", "0"),
+                       ("solvers/p_rghFinal/tolerance", "1e-13"),
+                       ("solvers/p_rghFinal/relTol", "0"),
                        ("solvers/U.*/tolerance", "1e-14")):
         set_entry(run, "system/fvSolution", key, value)
 
@@ -231,7 +234,7 @@ class GrowthResult:
     viscous_rate: float     # eta k^2/rho at mid-band [1/s]
     F: float                # theory's F(w)
     window: float           # the fitted stretch, in units of 1/|sigma|
-    dt: float
+    dt: float               # the time step's limit, maxDeltaT [s]
     wall_time: float
 
 
@@ -249,15 +252,19 @@ def _amplitudes(run: Path, kx: float) -> tuple[np.ndarray, np.ndarray, np.ndarra
 
 def steady_window(times: np.ndarray, rates: np.ndarray, skip: float,
                   tolerance: float = 0.1) -> slice:
-    """The intervals of a steady rate after ``skip``: from the first interval after it
-    until the rate departs by more than ``tolerance`` from the median of its first
-    three."""
-    start = int(np.searchsorted(times[1:], skip))
-    start = min(start, len(rates) - 3)
+    """The intervals of a steady rate: from the first interval that starts at ``skip`` or
+    later (never the first, which holds the projection of the initial wave) for as long
+    as each rate stays within ``tolerance`` of the median of the first three."""
+    if len(rates) < 4:
+        raise ValueError(f"{len(rates)} intervals: too few writes to find a steady rate")
+    start = min(max(1, int(np.searchsorted(times, skip))), len(rates) - 3)
     reference = float(np.median(rates[start:start + 3]))
-    end = start + 3
+    end = start
     while end < len(rates) and abs(rates[end] / reference - 1) <= tolerance:
         end += 1
+    if end - start < 2:
+        raise ValueError("no steady rate: the first intervals after the transient differ "
+                         f"by more than {tolerance:.0%}")
     return slice(start, end)
 
 
@@ -283,7 +290,9 @@ def measure(run: Path, case: GrowthCase, mode: dict[str, float], wall: float) ->
     if float(np.median(rates_mid)) < 0:
         # a decaying wave: over its first e-fold, before the layer's depth couples the
         # rows (the slowest-decaying depth takes over later)
-        first = int(np.searchsorted(times, skip))
+        first = max(1, int(np.searchsorted(times, skip)))
+        if first + 2 >= times.size:
+            raise foamio.FoamOutputError(f"{run}: the run ends within a viscous time")
         above = logs[first:, mid] > logs[first, mid] - 1.0
         last = first + (int(np.argmin(above)) if not above.all() else above.size - 1)
         t0, t1 = times[first], times[max(last, first + 2)]
@@ -302,24 +311,27 @@ def measure(run: Path, case: GrowthCase, mode: dict[str, float], wall: float) ->
 
 
 def run_case(out: Path, case: GrowthCase) -> GrowthResult:
-    """Prepare, initialise, run and measure one case in ``out/<name>`` (reused when a
-    finished run is there)."""
+    """Prepare, initialise, run and measure one case in ``out/<name>``: a finished run of
+    the same case and caseSettings there is measured again, not run; any other folder of
+    that name is set aside."""
     run = out / case.name
     base = read_case_settings(TUTORIAL)
-    if not (run / "finished").is_file():
+    settings = case_settings(case, base)
+    record = {"case": asdict(case), "settings": settings}
+    marker = run / "finished"
+    saved = ast.literal_eval(marker.read_text()) if marker.is_file() else {}
+    if {k: saved.get(k) for k in record} != record:
         if run.exists():
-            # a run stopped before it finished: kept aside, run again
-            run.rename(run.with_name(f"{run.name}.unfinished.{time.time_ns()}"))
-        prepare(TUTORIAL, run, case_settings(case, base))
+            # a run stopped before it finished, or one of other inputs: kept aside
+            run.rename(run.with_name(f"{run.name}.set-aside.{time.time_ns()}"))
+        prepare(TUTORIAL, run, settings)
         _tight_solvers(run)
         mode = initialise(run, case)
         start = time.monotonic()
         run_solver(run)
-        wall = time.monotonic() - start
-        (run / "finished").write_text(repr({**mode, "wall": wall}))
-    saved = ast.literal_eval((run / "finished").read_text())
-    wall = saved.pop("wall")
-    return measure(run, case, saved, wall)
+        saved = {**record, "mode": mode, "wall": time.monotonic() - start}
+        marker.write_text(repr(saved))
+    return measure(run, case, saved["mode"], saved["wall"])
 
 
 def mode_runs(I_low: float = 0.005, I_mid: float = 0.1, I_high: float = 1.5) -> list[GrowthCase]:
@@ -392,10 +404,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="well-posedness-study", description=__doc__.split("\n")[0])
     parser.add_argument("out", type=Path)
     parser.add_argument("--doc", action="store_true",
-                        help="also write doc/wellPosedness-growthRate.png (and PDF)")
+                        help="also write doc/wellPosedness-growthRate.png and "
+                             "doc/wellPosedness-fixedMesh.png (and PDFs)")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    tables = {}
     modes = pd.DataFrame([asdict(run_case(args.out, case)) for case in mode_runs()])
     modes.to_csv(args.out / "modes.csv", index=False)
     fixed = pd.DataFrame([asdict(run_case(args.out, case)) for case in fixed_mesh_runs()])

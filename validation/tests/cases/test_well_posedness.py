@@ -50,13 +50,14 @@ def test_jop_inside_its_range_waves_decay_at_the_theory_rate(out: Path) -> None:
 
 @pytest.mark.needs_build
 def test_barker_gray_waves_decay_at_the_same_inertial_number(out: Path) -> None:
-    """The same I, the same wave: the partially regularised law damps it (F = 0.002,
-    so that only the sign and the scale are asserted: |sigma| within 0.5 % of the
-    viscous rate of the theory's)."""
+    """The same I, the same wave: the partially regularised law damps it. Its F is only
+    0.002, and at 5 waves across h the depth's terms are of that size (the study's
+    1.9 times the theory): asserted are the sign and the rate within 0.003 of the
+    viscous rate of the theory's, against the Jop-Pouliquen law's growth at 0.028."""
     r = _run(out, "mode-BarkerGray-I0.005-waves5-nz256", e_folds=0.25)
     assert r.F > 0
     assert r.sigma < 0
-    assert abs(r.sigma - r.sigma_theory) <= 0.005 * r.viscous_rate
+    assert abs(r.sigma - r.sigma_theory) <= 0.003 * r.viscous_rate
 
 
 @pytest.mark.needs_build
@@ -109,6 +110,7 @@ def test_acceptance_fails_on_wrong_physics() -> None:
     (25.0, "JopPouliquen", False),     # I = 0.13: inside it, once started
     (21.13, "BarkerGray", False),      # the same slope: Barker-Gray's low-I branch
     (21.13, "nonlocalFluidity", False),  # the fluidity: well posed at every I
+    (34.0, "chute", True),             # the chute's fit (mus 0.54, mu2 0.68): at no I
 ])
 def test_diagnostics_report_the_share_outside_the_well_posed_range(
         tmp_path: Path, theta: float, law: str, ill_posed: bool) -> None:
@@ -121,17 +123,32 @@ def test_diagnostics_report_the_share_outside_the_well_posed_range(
                 "nzAir": "4"}
     if law == "nonlocalFluidity":
         settings.update(rheology=law, localFluidity="JopPouliquen")
+    elif law == "chute":
+        settings.update(mus="0.54", mu2="0.68", I0="0.3", endTime="0.05",
+                        writeInterval="0.05")
     else:
         settings["frictionLaw"] = law
     case = prepare(study.TUTORIAL, tmp_path / "plane", settings)
     run_solver(case)
     diag = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
     assert {"illPosedLowFraction", "illPosedHighFraction"} <= set(diag.columns)
-    steady = diag[diag["Time"] >= 2.0]
+    steady = diag[diag["Time"] >= (2.0 if law != "chute" else 0.0)]
     low = steady["illPosedLowFraction"].to_numpy()
     high = steady["illPosedHighFraction"].to_numpy()
     log = "".join(p.read_text() for p in sorted(case.glob("log.granularInterFoam*")))
     warnings = log.count("lie outside")
+    if law == "chute":
+        # no interval: the summary, the warning and the header say so, and every cell
+        # that flows counts as above it
+        assert "well posed for  no I" in log and "is well posed (no I;" in log
+        assert warnings == 1
+        header = (case / "postProcessing" / "granularDiagnostics" / "0"
+                  / "granularDiagnostics.dat").read_text().splitlines()[0]
+        assert "well-posed range no I" in header
+        from granular_validation.studies import law_convergence
+        assert law_convergence.well_posed_interval(case) == (0.0, 0.0)
+        assert (low == 0).all() and high[-1] > 0.9
+        return
     assert (high == 0).all()
     if ill_posed:
         # every granular cell flows at I = 0.005 (none is capped)

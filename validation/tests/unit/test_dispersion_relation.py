@@ -62,6 +62,22 @@ def test_dispersion_factor_is_the_linearised_tensor_law(law, I, w_deg):
 @pytest.mark.parametrize("I", np.geomspace(1e-4, 20.0, 40))
 def test_growth_exactly_where_the_criterion_is_positive(I):
     assert wp.criterion_agrees(JOP, float(I))
+    if I < 14.0:   # Barker-Gray's upper branch leaves mu b <= 2 a near I = 15
+        assert wp.criterion_agrees(BG, float(I))
+
+
+def test_the_sign_of_F_changes_at_the_criterion_roots():
+    """min_w F changes sign within 1e-6 of each end of the Jop law's well-posed range;
+    at Barker & Gray's upper root (I = 17, mu = 1.4) the fastest direction has left the
+    quadrant (mu b > 2 a), where the equivalence is not claimed."""
+    lo, hi = friction.well_posed_range(JOP.mu, JOP.dmu)
+    for end, sign in ((lo, -1), (hi, 1)):
+        below = wp.least_stable_direction(wp.local_response(JOP, end * (1 - 1e-6)))[1]
+        above = wp.least_stable_direction(wp.local_response(JOP, end * (1 + 1e-6)))[1]
+        assert (below < 0, above < 0) == ((sign < 0), (sign > 0))
+    _, hi_bg = friction.well_posed_range(BG.mu, BG.dmu)
+    r = wp.local_response(BG, hi_bg)
+    assert r.m > 2 * r.a
 
 
 def test_jop_ill_posed_at_low_and_high_inertial_numbers():

@@ -77,7 +77,8 @@ void Foam::functionObjects::granularDiagnostics::openFiles()
             << ": volume [m3], kinetic energy [J], max |U| [m/s] of cells"
             << " with alpha >= 0.5, fractions of them yielded, capped at"
             << " etaMax, floored at pMin; max I; time step [s]; fractions"
-            << " of them, not capped, below and above the well-posed range ";
+            << " of them not capped and below, and above, the well-posed"
+            << " range ";
         granularRheology::writeRange(diagnosticsFile_(), wellPosed_)
             << " (all above where it is empty)" << nl
             << "# Time\tvolume\tkineticEnergy\tmaxMagU\tyieldedFraction"
@@ -130,6 +131,8 @@ void Foam::functionObjects::granularDiagnostics::writeDiagnostics()
     const granularRheology& rheology =
         granularRheology::lookup(mesh_, alphaName_);
     const granularRheology::statistics& st = rheology.stats();
+    // A re-read rheology may have another interval
+    wellPosed_ = rheology.wellPosed();
     const scalar illPosed =
         st.illPosedLowFraction + st.illPosedHighFraction;
 
@@ -150,18 +153,26 @@ void Foam::functionObjects::granularDiagnostics::writeDiagnostics()
         illPosedWarned_ = true;
         OSstream& os = WarningInFunction;
         os  << "At time " << time_.timeName() << ", " << 100*illPosed
-            << " % of the granular cells not capped at etaMax ("
-            << 100*st.illPosedLowFraction << " % at low I, "
-            << 100*st.illPosedHighFraction << " % at high I) lie outside"
+            << " % of the granular cells (" << 100*st.illPosedLowFraction
+            << " % at low I, " << 100*st.illPosedHighFraction
+            << " % at high I) are not capped at etaMax and lie outside"
             << " the range of I where the " << rheology.law().type()
             << " law of the " << rheology.type() << " rheology is well posed (";
         granularRheology::writeRange(os, wellPosed_)
             << "; Barker et al., JFM 2015): there short waves grow the faster"
-            << " the finer the mesh, and the answer need not converge with it."
-            << " The BarkerGray law and the nonlocalFluidity rheology are well"
-            << " posed over a wider range. Warned once; the shares of every"
-            << " step are in postProcessing/" << name()
-            << "/granularDiagnostics.dat" << endl;
+            << " the finer the mesh, and the answer need not converge with it. ";
+        if (rheology.law().type() == "BarkerGray")
+        {
+            os  << "Above the range, a larger muInf widens it (Barker & Gray,"
+                << " JFM 2017). ";
+        }
+        else
+        {
+            os  << "The BarkerGray law and the nonlocalFluidity rheology are"
+                << " well posed over a wider range. ";
+        }
+        os  << "Warned once; the shares of every step are in postProcessing/"
+            << name() << "/granularDiagnostics.dat" << endl;
     }
 
     if (diagnosticsFile_.valid())

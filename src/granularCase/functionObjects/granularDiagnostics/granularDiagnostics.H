@@ -19,8 +19,8 @@ Description
       E = 1/2 rho_g sum(alpha |U|^2 V_c), the largest |U| of the cells with
       alpha >= 0.5, the fractions of those cells that are yielded, capped at
       etaMax and floored at pMin, the largest I (the rheology's statistics),
-      the time step, and the fractions of them, not capped, whose I lies
-      below and above the rheology's well-posed interval
+      the time step, and the fractions of them that are not capped and
+      whose I lies below, and above, the rheology's well-posed interval
       (granularRheology::wellPosedRange(); Barker, Schaeffer, Bohorquez &
       Gray, JFM 2015; every cell counts as above for a law well posed at no
       I); the log gives the same with the relative change of V since the
