@@ -54,7 +54,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import subprocess
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -156,18 +155,6 @@ def _index(coordinate: np.ndarray, spacing: float, n: int, what: str) -> np.ndar
     return i
 
 
-def _ensure_geometry(case: Path, time: str) -> None:
-    """Cell centres (with face centres on the patches) and volumes of the mesh."""
-    if (case / time / "C").is_file() and (case / time / "V").is_file():
-        return
-    proc = subprocess.run(["postProcess", "-case", str(case), "-funcs",
-                           "(writeCellCentres writeCellVolumes)", "-time", time],
-                          capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise foamio.FoamOutputError(f"{case}: postProcess writeCellCentres failed:\n"
-                                     f"{proc.stdout[-800:]}{proc.stderr[-800:]}")
-
-
 def read_histories(case: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The per-step patch fluxes (patchFluxes.dat) and granular diagnostics
     (granularDiagnostics.dat) of a run, checked to hold the same steps."""
@@ -252,7 +239,7 @@ def read_chute(case: str | Path, time: str | None = None) -> ChuteFields:
     t = time if time is not None else foamio.latest_time(case)
     if float(t) == 0.0:
         raise foamio.FoamOutputError(f"{case}: no time written after 0: has the case run?")
-    _ensure_geometry(case, t)
+    foamio.ensure_cell_geometry(case, t)
     d = case / t
     C = foamio.read_internal_field(d / "C")
     if len(C) != prm.n_cells:

@@ -35,6 +35,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import subprocess
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -50,7 +51,7 @@ __all__ = [
     "FoamOutputError", "time_dirs", "latest_time", "read_sets", "read_all_sets",
     "read_dat", "read_cell_counts", "restart_file", "restart_files", "join_restarts",
     "read_time_series", "solver_logs", "read_internal_field", "read_patch_field",
-    "alpha_extremes",
+    "alpha_extremes", "ensure_cell_geometry",
 ]
 
 PathLike = str | os.PathLike[str]
@@ -604,6 +605,21 @@ def solver_logs(case: PathLike, application: str = "granularInterFoam") -> list[
             numbered.append((int(found.group(1)), path))
     latest = [p for p in (case / name, case / f"{name}.failed") if p.is_file()]
     return [p for _, p in sorted(numbered)] + sorted(latest, key=lambda p: p.stat().st_mtime)
+
+
+def ensure_cell_geometry(case: PathLike, time: str) -> None:
+    """Write the mesh's cell centres (``C``, ``Cx``, ``Cy``, ``Cz``, with face centres on
+    the patches) and volumes (``V``) in ``case/time`` with OpenFOAM's postProcess, unless
+    they are there; raise with its output if it fails."""
+    case = Path(case)
+    if (case / time / "C").is_file() and (case / time / "V").is_file():
+        return
+    proc = subprocess.run(["postProcess", "-case", str(case), "-funcs",
+                           "(writeCellCentres writeCellVolumes)", "-time", time],
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise FoamOutputError(f"{case}: postProcess writeCellCentres failed:\n"
+                              f"{proc.stdout[-800:]}{proc.stderr[-800:]}")
 
 
 def _field_file(path: PathLike) -> tuple[Path, "FoamFieldFile"]:

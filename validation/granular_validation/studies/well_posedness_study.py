@@ -35,7 +35,6 @@ from __future__ import annotations
 import argparse
 import ast
 import math
-import subprocess
 import time
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
@@ -163,8 +162,7 @@ def _tight_solvers(run: Path) -> None:
 
 
 def _cell_centres(run: Path) -> tuple[np.ndarray, np.ndarray]:
-    subprocess.run(["postProcess", "-func", "writeCellCentres", "-time", "0"], cwd=run,
-                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    foamio.ensure_cell_geometry(run, "0")
     return (foamio.read_internal_field(run / "0" / "Cx"),
             foamio.read_internal_field(run / "0" / "Cz"))
 
@@ -238,16 +236,18 @@ class GrowthResult:
     wall_time: float
 
 
-def _amplitudes(run: Path, kx: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Times, row heights and, per time and row, the wave's amplitude of u_z."""
-    order, xs, zs = _rows(run)
+def _amplitudes(run: Path, kx: float, rows: tuple[np.ndarray, np.ndarray, np.ndarray]
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """Times and, per time and row (``rows`` of :func:`_rows`), the wave's amplitude of
+    u_z."""
+    order, xs, _ = rows
     times = [t for t in foamio.time_dirs(run)]
     amps = []
     for t in times:
         U = foamio.read_internal_field(run / t / "U")
         uz = U[order, 2].reshape(xs.shape)
         amps.append(2 * np.abs((uz * np.exp(-1j * kx * xs)).mean(axis=1)))
-    return np.array([float(t) for t in times]), zs, np.array(amps)
+    return np.array([float(t) for t in times]), np.array(amps)
 
 
 def steady_window(times: np.ndarray, rates: np.ndarray, skip: float,
@@ -272,8 +272,9 @@ def measure(run: Path, case: GrowthCase, mode: dict[str, float], wall: float) ->
     """The measured and theoretical rates of a finished run."""
     s = read_case_settings(run)
     h, rho = float(s["h"]), float(s["phi"]) * float(s["rhoS"])
-    times, zs, amps = _amplitudes(run, mode["kx"])
-    order, _, _ = _rows(run)
+    rows = _rows(run)
+    order, _, zs = rows
+    times, amps = _amplitudes(run, mode["kx"], rows)
     # the viscosity of each row at the first write (0 holds none)
     eta = foamio.read_internal_field(run / foamio.time_dirs(run)[1] / "eta")[order].reshape(
         zs.size, -1).mean(axis=1)
