@@ -21,20 +21,16 @@ from __future__ import annotations
 import argparse
 import re
 import shutil
-import tempfile
 from pathlib import Path
 
 import pandas as pd
 
-from granular_validation.core import report
 from granular_validation.core.caseinfo import read_case_settings, set_entry
 from granular_validation.core.run import prepare
 
-from benchmark_cases import solve
+from benchmark_cases import TUTORIALS, solve, work_folder, write_results
 
-PROJECT = Path(__file__).resolve().parents[1]
-RESULTS = PROJECT / "benchmarks" / "results"
-TUTORIAL = PROJECT / "tutorials" / "granularInterFoam" / "columnCollapse3D"
+TUTORIAL = TUTORIALS / "columnCollapse3D"
 
 #: Steps left out of the per-step cost (the hydrostatic start, the first refinement)
 SKIP = 5
@@ -77,21 +73,17 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     base = read_case_settings(TUTORIAL)
     dx = float(base["dx"])
-    work = args.keep or Path(tempfile.mkdtemp(prefix="amr-collapse-"))
-    work.mkdir(parents=True, exist_ok=True)
+    work = work_folder(args.keep, "amr-collapse-")
     variants = {"adaptive": {"levels": str(args.levels)},
                 "uniform": {"levels": "0", "dx": repr(dx / 2 ** args.levels)}}
     rows = [run_variant(name, work / name, settings, args.steps, args.ranks)
             for name, settings in variants.items()]
     table = pd.DataFrame(rows)
     table["speed-up"] = table["s/step"].iloc[1] / table["s/step"]
-    RESULTS.mkdir(exist_ok=True)
-    table.to_csv(RESULTS / "amr_collapse.csv", index=False)
-    report.write_markdown_report(
-        RESULTS / "amr_collapse.md", "The 3D column collapse with and without adaptive "
-        "refinement",
-        tables=[(f"columnCollapse3D at a = 2, the same finest cell r0/{2 ** args.levels * 10:g}"
-                 f", {args.steps} steps from the start on {args.ranks} rank(s)", table)],
+    write_results(
+        "amr_collapse", "The 3D column collapse with and without adaptive refinement",
+        f"columnCollapse3D at a = 2, the same finest cell r0/{2 ** args.levels * 10:g}"
+        f", {args.steps} steps from the start on {args.ranks} rank(s)", table,
         notes=["benchmarks/amr-collapse: s/step is OpenFOAM's ExecutionTime per step after "
                f"the first {SKIP}; the extrapolation takes the mean step of these steps, "
                "the collapse's later steps are longer (slower grains) on both meshes."])

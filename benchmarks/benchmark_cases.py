@@ -19,14 +19,19 @@ import platform
 import re
 import shutil
 import subprocess
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from granular_validation.core import paths
+from granular_validation.core import paths, report
 from granular_validation.core.caseinfo import set_entry
 from granular_validation.core.run import prepare
 
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 PROJECT = paths.PROJECT_DIR
 TUTORIALS = paths.TUTORIALS_DIR
@@ -179,6 +184,24 @@ def solve(case: Path, ranks: int, solver: str = "granularInterFoam") -> tuple[st
     start = time.monotonic()
     log = subprocess.run(command, cwd=case, check=True, capture_output=True, text=True).stdout
     return log, time.monotonic() - start
+
+
+def work_folder(keep: Path | None, prefix: str) -> Path:
+    """Where a benchmark's cases run: ``keep`` (made if absent), or a fresh scratch
+    folder named from ``prefix``."""
+    work = keep or Path(tempfile.mkdtemp(prefix=prefix))
+    work.mkdir(parents=True, exist_ok=True)
+    return work
+
+
+def write_results(stem: str, title: str, caption: str, table: "pd.DataFrame",
+                  notes: list[str]) -> None:
+    """A one-table benchmark's results: ``results/<stem>.csv`` and ``results/<stem>.md``
+    (the table under ``caption``, then ``notes``)."""
+    RESULTS.mkdir(exist_ok=True)
+    table.to_csv(RESULTS / f"{stem}.csv", index=False)
+    report.write_markdown_report(RESULTS / f"{stem}.md", title, tables=[(caption, table)],
+                                 notes=notes)
 
 
 def variants(collapse_cells: tuple[int, int]) -> list[Variant]:

@@ -25,21 +25,17 @@ import os
 import re
 import shutil
 import subprocess
-import tempfile
 from pathlib import Path
 
 import pandas as pd
 
 from granular_validation.cases import collapse
-from granular_validation.core import report
 from granular_validation.core.caseinfo import read_case_settings
 from granular_validation.core.run import prepare
 
-from benchmark_cases import solve
+from benchmark_cases import TUTORIALS, solve, work_folder, write_results
 
-PROJECT = Path(__file__).resolve().parents[1]
-RESULTS = PROJECT / "benchmarks" / "results"
-TUTORIAL = PROJECT / "tutorials" / "granularInterFoam" / "columnCollapse"
+TUTORIAL = TUTORIALS / "columnCollapse"
 
 #: The fine region of the two-level mesh, in L0: every height below x = FINE_LENGTH, and
 #: every x below z = FINE_HEIGHT
@@ -112,20 +108,16 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-    work = args.keep or Path(tempfile.mkdtemp(prefix="collapse-levels-"))
-    work.mkdir(parents=True, exist_ok=True)
+    work = work_folder(args.keep, "collapse-levels-")
     rows = [run_variant(name, work / name, args.end, args.ranks)
             for name in ("uniform", "two-level")]
     table = pd.DataFrame(rows)
     table["speed-up"] = table["solver wall [s]"].iloc[0] / table["solver wall [s]"]
     table["deposit change"] = table["L_inf/L0"] / table["L_inf/L0"].iloc[0] - 1
-    RESULTS.mkdir(exist_ok=True)
-    table.to_csv(RESULTS / "collapse_levels.csv", index=False)
-    report.write_markdown_report(
-        RESULTS / "collapse_levels.md", "The planar column collapse on a uniform and on a "
-        "two-level mesh",
-        tables=[(f"columnCollapse (a = 6.26, finest cells 0.7 d) to t* = {args.end:g} on "
-                 f"{args.ranks} rank(s)", table)],
+    write_results(
+        "collapse_levels", "The planar column collapse on a uniform and on a two-level mesh",
+        f"columnCollapse (a = 6.26, finest cells 0.7 d) to t* = {args.end:g} on "
+        f"{args.ranks} rank(s)", table,
         notes=["benchmarks/collapse-levels: the two-level mesh is the tutorial's box on "
                f"cells of 1.4 d refined once (refineMesh) where x < {FINE_LENGTH:g} L0 or "
                f"z < {FINE_HEIGHT:g} L0; solver wall is the solver's run, meshing and "
