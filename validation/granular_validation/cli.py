@@ -20,7 +20,7 @@ Commands:
 * ``mutate``, ``faults``, ``report`` -- the seeded mutation test, the seeded fault
   injection and the reliability report (:mod:`granular_validation.qa`);
 * ``render CASE`` -- headless pictures and animations of a case (a tutorial's ``render``);
-* ``dem plane-shear|inclined-plane|clean CASE`` -- a DEM case (the tutorials/dem Allruns).
+* ``dem plane-shear|inclined-plane|channel|clean CASE`` -- a DEM case (the tutorials/dem Allruns).
 
 Each command's own ``--help`` tells its options. The modules are imported only for the
 command that runs (matplotlib, scipy and pyvista are slow to import).
@@ -67,7 +67,7 @@ class Command:
 ARGPARSE_MODULES = {"core.rules_docs", "studies.flow_rule", "studies.collapse_study",
                     "studies.axisymmetric_collapse_study", "studies.channel_collapse_study",
                     "studies.creep", "studies.well_posedness_study",
-                    "studies.law_convergence", "dem.study",
+                    "studies.law_convergence", "dem.study", "dem.tensor_study",
                     "qa.mutation", "qa.faults", "qa.reliability", "render", "dem.runs"}
 
 #: The parameter studies by name (``study NAME``)
@@ -93,6 +93,8 @@ STUDIES: dict[str, Command] = {
     "law_convergence": Command("the chute and the collapse over the mesh with the "
                                "Jop-Pouliquen and Barker-Gray laws", "studies.law_convergence"),
     "dem": Command("the DEM calibration: runs, fits, continuum predictions", "dem.study"),
+    "dem_tensor": Command("the tensorial mu(I) in DEM channels and a heap flow, and the "
+                          "continuum on the same sections", "dem.tensor_study"),
 }
 
 #: The commands that hand their arguments to one module's main
@@ -110,7 +112,7 @@ COMMANDS: dict[str, Command] = {
     "render": Command("headless pictures and animations of a case", "render",
                       "CASE [OPTIONS]"),
     "dem": Command("run or clean a DEM case (LIGGGHTS)", "dem.runs",
-                   "plane-shear|inclined-plane|clean CASE"),
+                   "plane-shear|inclined-plane|channel|clean CASE"),
 }
 
 

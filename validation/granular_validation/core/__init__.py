@@ -16,6 +16,9 @@ and reporting what it did.
 * :mod:`~granular_validation.core.run` -- the one way to prepare, run and vary a case
   (copies of a tutorial, PyFoam runs, variants on both cores);
 * :mod:`~granular_validation.core.compare` -- error norms and observed convergence orders;
+* :mod:`~granular_validation.core.tensors` -- a stress against a strain rate: pressure,
+  deviator, shear rate, projected friction, misalignment, normal-stress differences in
+  the shear frame;
 * :mod:`~granular_validation.core.steady` -- steady-state detection of time series;
 * :mod:`~granular_validation.core.report` -- markdown reports, and the pass/fail checks
   every validation ends with;

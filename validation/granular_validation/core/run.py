@@ -10,6 +10,7 @@ from their latest time); a failed solver run raises with its log.
 
 from __future__ import annotations
 
+import math
 import shutil
 import subprocess
 import time
@@ -17,7 +18,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .caseinfo import set_entry
+from .caseinfo import read_case_settings, set_entry
 from .foamio import FoamOutputError
 
 #: What a copy of a case leaves out: the outputs of runs made in the source folder
@@ -102,3 +103,36 @@ def study_cases(tutorial: Path, out: Path, variants: list[Variant], processes: i
     start = time.monotonic()
     cases = run_variants(tutorial, out, variants, processes=processes)
     return cases, time.monotonic() - start
+
+
+def reusable(case: Path, variant: Variant, application: str = "granularInterFoam") -> bool:
+    """Whether a case an earlier study left at ``case`` ran to its end with the settings of
+    ``variant`` (each equal as text or as a number to 1e-9); a case that did not is
+    removed, to be run again."""
+    if not case.exists():
+        return False
+    log = case / f"log.{application}.logfile"
+    try:
+        s = read_case_settings(case)
+        same = all(str(s[k]) == v or _close(s[k], v) for k, v in variant.settings.items())
+    except (OSError, KeyError, ValueError):
+        same = False
+    if same and log.is_file() and "\nEnd" in log.read_text(errors="replace"):
+        return True
+    shutil.rmtree(case)
+    return False
+
+
+def _close(a: object, b: str) -> bool:
+    try:
+        return math.isclose(float(a), float(b), rel_tol=1e-9)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return False
+
+
+def run_missing(tutorial: Path, root: Path, variants: list[Variant], processes: int = 2) -> None:
+    """Run the variants that have no reusable case under ``root`` (:func:`reusable`)."""
+    todo = [v for v in variants if not reusable(root / v.name, v)]
+    if todo:
+        run_variants(tutorial, root, todo, processes)
+

@@ -11,5 +11,13 @@
 * :mod:`~granular_validation.dem.study` -- the calibration study's runs
   (``granular-validate study dem``);
 * :mod:`~granular_validation.dem.analysis` -- its fits, the continuum predictions of the
-  DEM inclined planes, h_stop, figures and report.
+  DEM inclined planes, h_stop, figures and report;
+* :mod:`~granular_validation.dem.cross_section` -- coarse-graining of a channel onto its
+  cross-section (y, z): the full stress and strain-rate tensors, the flat walls' contacts;
+* :mod:`~granular_validation.dem.tensor_plan` -- the tensorial mu(I) study's plans (full,
+  reduced) and where it keeps each run;
+* :mod:`~granular_validation.dem.tensor_study` -- its runs (``granular-validate study
+  dem_tensor``);
+* :mod:`~granular_validation.dem.tensor_analysis` -- the sections against the plane-shear
+  calibration, the continuum on the same sections, figures and report.
 """

@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import json
 import math
-import shutil
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -41,7 +40,7 @@ import pandas as pd
 
 from ..core import foamio, paths, report, steady
 from ..core.caseinfo import read_case_settings
-from ..core.run import Variant, run_variants
+from ..core.run import Variant, run_missing
 from ..physics.friction import JopLaw, mu_jop
 from ..physics.ngf import ngf_h_stop
 from ..studies.flow_rule import settling_time
@@ -169,13 +168,6 @@ def _layer_settings(theta: float, h: float, d: float, rho_s: float, phi: float,
             "maxDeltaT": "0.001"}
 
 
-def _run_missing(root: Path, variants: list[Variant], processes: int) -> None:
-    """Run the variants that have no reusable case under ``root`` (:func:`_reusable`)."""
-    todo = [v for v in variants if not _reusable(root / v.name, v)]
-    if todo:
-        run_variants(CONTINUUM_TUTORIAL, root, todo, processes)
-
-
 def continuum_variants(profiles: dict[str, dem.InclineProfiles], fits: dict[str, calibration.Fit],
                        d: float, rho_s: float) -> list[Variant]:
     """Local and nonlocal runs of the inclinedPlane tutorial for each DEM incline."""
@@ -202,31 +194,6 @@ def continuum_variants(profiles: dict[str, dem.InclineProfiles], fits: dict[str,
                                                 "localFluidity": "JopPouliquen",
                                                 "t0": "1e-3"}))
     return out
-
-
-def _reusable(case: Path, variant: Variant) -> bool:
-    """A continuum case from an earlier analysis is kept if it ran to its end with the same
-    settings; otherwise it is removed, to be run again."""
-    if not case.exists():
-        return False
-    log = case / "log.granularInterFoam.logfile"
-    same = False
-    try:
-        s = read_case_settings(case)
-        same = all(str(s[k]) == v or _close(s[k], v) for k, v in variant.settings.items())
-    except (OSError, KeyError, ValueError):
-        pass
-    if same and log.is_file() and "\nEnd" in log.read_text(errors="replace"):
-        return True
-    shutil.rmtree(case)
-    return False
-
-
-def _close(a: object, b: str) -> bool:
-    try:
-        return math.isclose(float(a), float(b), rel_tol=1e-9)
-    except (TypeError, ValueError):
-        return False
 
 
 def continuum_steady(case: Path) -> bool:
@@ -320,7 +287,7 @@ def local_run_of_stopped_layer(out: Path, hs: pd.DataFrame, fits: dict[str, cali
     v = Variant("hstop_local", {**_layer_settings(theta, h, d, rho_s, float(fits["phi"](0.0)),
                                                   p, end, nz=32), "rheology": "localMuI"})
     root = out / "continuum"
-    _run_missing(root, [v], processes)
+    run_missing(CONTINUUM_TUTORIAL, root, [v], processes)
     z, u = continuum_profile(root / v.name)
     return {"theta": theta, "h/d": h / d, "u_surface": float(u[-1]), "end_time": end}
 
@@ -457,7 +424,7 @@ def analyse(out: Path, plan: StudyPlan, processes: int = 2) -> int:
 
     variants = continuum_variants(profiles, fits, d, rho_s) if profiles else []
     root = out / "continuum"
-    _run_missing(root, variants, processes)
+    run_missing(CONTINUUM_TUTORIAL, root, variants, processes)
     continuum = {v.name: continuum_profile(root / v.name) for v in variants}
     rows = []
     for name, prof in profiles.items():

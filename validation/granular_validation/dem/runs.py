@@ -29,13 +29,16 @@ Definitions used throughout (``z`` the normal, ``x`` the flow direction):
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
 import shutil
 import subprocess
+import time
 import warnings
-from dataclasses import dataclass, field
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
 
@@ -44,7 +47,7 @@ import numpy.typing as npt
 import pandas as pd
 
 from ..core import paths
-from . import calibration, coarse_graining as cg
+from . import calibration, coarse_graining as cg, cross_section
 
 FloatArray = npt.NDArray[np.float64]
 PathLike = str | os.PathLike[str]
@@ -750,6 +753,170 @@ def incline_profiles(case: DemCase, window: float = 40.0, width: float = 0.5,
 
 
 # ---------------------------------------------------------------------------------------
+# Channel between flat side walls
+# ---------------------------------------------------------------------------------------
+
+#: The wall fixes of the channel deck, at y = 0 and y = W
+CHANNEL_WALLS = ("wallLo", "wallHi")
+
+
+def wall_friction(case: DemCase, window: float) -> tuple[float, float]:
+    """The side walls' friction over the last ``window`` (``sqrt(d/g)``): their total force
+    along the flow over their total normal force (``wallFx``, ``wallFy`` of the series),
+    the ratio of the sums in each of five blocks of samples: mean and standard error."""
+    s = incline_series(case)
+    if s.empty or "wallFx" not in s:
+        raise DemError(f"{case.path}: no wall forces in the series (not a channel run)")
+    win = s[s["t_star"] >= float(s["t_star"].iloc[-1]) - window]
+    ratios = []
+    for idx in np.array_split(np.arange(len(win)), 5):
+        fy = float(win["wallFy"].iloc[idx].sum())
+        if idx.size == 0 or fy <= 0:
+            raise DemError(f"{case.path}: the walls carry no normal force over a block of "
+                           f"the last {window:g} sqrt(d/g)")
+        ratios.append(-float(win["wallFx"].iloc[idx].sum()) / fy)
+    r = np.array(ratios)
+    return float(r.mean()), float(r.std(ddof=1) / math.sqrt(r.size))
+
+
+def channel_frame_fields(case: DemCase, step: int, y: FloatArray, z: FloatArray,
+                         width: float, kernel: float = 0.5) -> "cross_section.FrameFields":
+    """One frame of a channel on the cross-section grid: the contacts' tangential forces
+    Coulomb-capped (:func:`coulomb_capped`, at ``mup`` between grains and ``muWall`` on
+    the walls), the walls' contacts as branches from the wall (:func:`cross_section.wall_contacts`);
+    the kernel's standard deviation ``kernel`` d."""
+    s = case.settings
+    atoms, contacts = frame(case, step)
+    x_i, x_j, f = cg.contact_arrays(contacts, atoms)
+    f = coulomb_capped(x_i, x_j, f, s["mup"], atoms.box_lengths)
+    wx, wc, wf = cross_section.wall_contacts(atoms, width, CHANNEL_WALLS)
+    wf = coulomb_capped(wx, wc, wf, s["muWall"], atoms.box_lengths)
+    moving = atoms.data[atoms.data["type"] != WALL_TYPE]
+    Lx = atoms.box_lengths[0]
+    if Lx is None:
+        raise DemError(f"{atoms.path}: the box is not periodic along x")
+    return cross_section.frame_fields(
+        y, z, moving[["x", "y", "z"]].to_numpy(float), moving[["vx", "vy", "vz"]].to_numpy(float),
+        moving["mass"].to_numpy(float), moving["radius"].to_numpy(float), Lx,
+        kernel * s["d"],
+        np.vstack([x_i, wx]), np.vstack([x_j, wc]), np.vstack([f, wf]))
+
+
+def channel_section(case: DemCase, window: float = 40.0, spacing: float = 0.5
+                    ) -> "cross_section.Section":
+    """The cross-section averaged over the frames of the last ``window`` (``sqrt(d/g)``),
+    on a grid of ``spacing`` d from wall to wall and from the base level to 1 d above the
+    highest grain; heights above the base level."""
+    s = case.settings
+    d = s["d"]
+    series = incline_series(case)
+    if series.empty:
+        raise DemError(f"{case.path}: no series: run the case first")
+    t0 = float(series["time"].iloc[-1]) - window * time_scale(case)
+    steps = [st for st in dump_steps(case) if st * s["dt"] >= t0 - 1e-12]
+    if len(steps) < cross_section.N_BLOCKS:
+        raise DemError(f"{case.path}: {len(steps)} dumped frames in the averaging window, "
+                       f"need {cross_section.N_BLOCKS}")
+    first, _ = frame(case, steps[0])
+    zb = base_level(first)
+    width = s["W"] * d
+    ny = max(2, int(round(s["W"] / spacing)))
+    y = (np.arange(ny) + 0.5) * width / ny
+    z = zb + np.arange(0.0, float(first.data["z"].max()) - zb + d, spacing * d)
+    frames = [channel_frame_fields(case, st, y, z, width) for st in steps]
+    return cross_section.average(frames, y, z - zb, width, d, s["rho"])
+
+
+def channel_solid_height(case: DemCase) -> float:
+    """The moving grains' volume over the channel's plan area ``Lx W`` (the last frame)."""
+    atoms, _ = frame(case, dump_steps(case)[-1])
+    moving = atoms.data[atoms.data["type"] != WALL_TYPE]
+    Lx = atoms.box_lengths[0]
+    if Lx is None or moving.empty:
+        raise DemError(f"{atoms.path}: no moving grains, or the box is not periodic along x")
+    volume = float((4.0 / 3.0 * math.pi * moving["radius"] ** 3).sum())
+    return volume / (Lx * case.settings["W"] * case.settings["d"])
+
+
+def interior_solid_fraction(section: "cross_section.Section") -> float:
+    """The mean solid fraction of a section's interior: at least 2 d from the walls, the
+    base and the height where the mean phi across the width falls to half its largest
+    value."""
+    d = section.d
+    inner_y = (section.y >= 2 * d) & (section.y <= section.width - 2 * d)
+    if not inner_y.any():
+        inner_y = np.ones(section.y.size, dtype=bool)
+    phi_col = np.nanmean(section.phi[:, inner_y], axis=1)
+    above = section.z >= 2 * d
+    low = np.where(above & (phi_col < 0.5 * np.nanmax(phi_col)))[0]
+    if low.size == 0:
+        raise DemError("the section has no free surface: phi never falls to half its "
+                       "largest value")
+    top = section.z[low[0]]
+    sel = above & (section.z <= top - 2 * d)
+    if not sel.any():
+        raise DemError(f"the layer is thinner than 4 d (surface at {top / d:.2f} d)")
+    return float(np.nanmean(phi_col[sel]))
+
+
+def layer_depth_channel(case: DemCase, section: "cross_section.Section") -> float:
+    """The channel layer's depth: its grains' volume over ``Lx W``
+    (:func:`channel_solid_height`) at the section's interior solid fraction
+    (:func:`interior_solid_fraction`)."""
+    return channel_solid_height(case) / interior_solid_fraction(section)
+
+
+# ---------------------------------------------------------------------------------------
+# A study's runs on both cores
+# ---------------------------------------------------------------------------------------
+
+def run_tasks(worker: Callable[..., dict[str, object]], tasks: Sequence[object], out: Path,
+              plan: object, jobs: int = 2,
+              progress: Callable[[str], object] = print) -> pd.DataFrame:
+    """A study's runs: the ``plan`` (a dataclass) written to ``out/plan.json``, then
+    ``worker(task, str(out), plan)`` for every task, ``jobs`` processes at a time (each a
+    serial LIGGGHTS run); the rows it returns (each with ``name``, ``state`` and
+    ``wall_time``), sorted by name, written to ``out/runs.csv``, and the study's wall time
+    to ``out/wall_time.txt``."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "plan.json").write_text(json.dumps(asdict(plan), indent=1))  # type: ignore[call-overload]
+    start = time.monotonic()
+    rows = []
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        futures = [pool.submit(worker, t, str(out), plan) for t in tasks]
+        for f in as_completed(futures):
+            row = f.result()
+            rows.append(row)
+            progress(f"{row['name']}: {row['state']} after {float(row.get('wall_time', 0.0)):.0f} s")
+    table = pd.DataFrame(rows).sort_values("name")
+    table.to_csv(out / "runs.csv", index=False)
+    total = time.monotonic() - start
+    (out / "wall_time.txt").write_text(f"{total:.1f}\n")
+    progress(f"{len(rows)} DEM runs in {total:.0f} s wall time on {jobs} processes")
+    return table
+
+
+def study_main(prog: str, full: object, reduced: object, run: Callable[..., object],
+               analyse: Callable[[Path, object], int], argv: Sequence[str] | None = None) -> int:
+    """The command line of a DEM study, ``run|analyse|all OUT [--jobs N] [--reduced]``:
+    ``run(OUT, plan, jobs)``, then ``analyse(OUT, plan)``, with the ``full`` plan or the
+    test suite's ``reduced`` one."""
+    import argparse
+    ap = argparse.ArgumentParser(prog=prog)
+    ap.add_argument("stage", choices=["run", "analyse", "all"])
+    ap.add_argument("out", type=Path)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--reduced", action="store_true", help="the test suite's small version")
+    args = ap.parse_args(argv)
+    plan = reduced if args.reduced else full
+    if args.stage in ("run", "all"):
+        run(args.out, plan, args.jobs)
+    if args.stage in ("analyse", "all"):
+        return analyse(args.out, plan)
+    return 0
+
+
+# ---------------------------------------------------------------------------------------
 # Command line (the tutorials' Allrun)
 # ---------------------------------------------------------------------------------------
 
@@ -769,7 +936,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                                  description="Run a DEM case of tutorials/dem to its steady "
                                              "state and reduce it (restarts from the latest "
                                              "chunk).")
-    ap.add_argument("kind", choices=["plane-shear", "inclined-plane", "clean"])
+    ap.add_argument("kind", choices=["plane-shear", "inclined-plane", "channel", "clean"])
     ap.add_argument("case", type=Path)
     ap.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                     help="override a setting of settings.lmp or grains.lmp")
@@ -795,6 +962,16 @@ def main(argv: Sequence[str] | None = None) -> int:
                   f"{point.phi_err:.4f}; written to {post / 'point.csv'}")
             return 0 if steady else 1
         state = run_inclined_plane(case, nprocs=args.np)
+        if args.kind == "channel":
+            if state == "steady":
+                sec = channel_section(case)
+                cross_section.write_section(sec, post / "section.csv")
+                mw, mw_err = wall_friction(case, 40.0)
+                print(f"steady: depth {layer_depth_channel(case, sec) / case.settings['d']:.2f} d, "
+                      f"wall friction {mw:.4f} +- {mw_err:.4f}, largest velocity "
+                      f"{np.nanmax(sec.velocity[..., 0]):.4g} m/s; section in "
+                      f"{post / 'section.csv'}")
+            return 0 if state == "steady" else 1
         if state == "steady":
             prof = incline_profiles(case)
             prof.frame().to_csv(post / "profiles.csv", index=False)

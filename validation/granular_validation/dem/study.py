@@ -13,11 +13,7 @@ hundred grains, short runs, every step of the pipeline (the plans:
 
 from __future__ import annotations
 
-import argparse
-import json
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict
 from pathlib import Path
 from collections.abc import Callable, Sequence
 
@@ -65,37 +61,10 @@ def _run_case(task: Task, root: str, plan: StudyPlan) -> dict[str, object]:
 def run(out: Path, plan: StudyPlan, jobs: int = 2,
         progress: Callable[[str], object] = print) -> pd.DataFrame:
     """Run every case of ``plan`` with ``jobs`` serial LIGGGHTS processes at a time."""
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "plan.json").write_text(json.dumps(asdict(plan), indent=1))
-    start = time.monotonic()
-    rows = []
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = {pool.submit(_run_task, t, str(out), plan): t for t in plan.tasks()}
-        for f in as_completed(futures):
-            row = f.result()
-            rows.append(row)
-            progress(f"{row['name']}: {row['state']} after {row['wall_time']:.0f} s")
-    table = pd.DataFrame(rows).sort_values("name")
-    table.to_csv(out / "runs.csv", index=False)
-    total = time.monotonic() - start
-    (out / "wall_time.txt").write_text(f"{total:.1f}\n")
-    progress(f"{len(rows)} DEM runs in {total:.0f} s wall time on {jobs} processes")
-    return table
+    return dem.run_tasks(_run_task, plan.tasks(), out, plan, jobs, progress)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """``run|analyse|all OUT [--jobs N] [--reduced]``: run the study's cases, analyse
     them, or both."""
-    ap = argparse.ArgumentParser(prog="granular-validate study dem")
-    ap.add_argument("stage", choices=["run", "analyse", "all"])
-    ap.add_argument("out", type=Path)
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--reduced", action="store_true", help="the test suite's small version")
-    args = ap.parse_args(argv)
-    plan = REDUCED if args.reduced else FULL
-    if args.stage in ("run", "all"):
-        run(args.out, plan, args.jobs)
-    if args.stage in ("analyse", "all"):
-        return analyse(args.out, plan)
-    return 0
-
+    return dem.study_main("granular-validate study dem", FULL, REDUCED, run, analyse, argv)
