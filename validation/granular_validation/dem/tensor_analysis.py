@@ -4,10 +4,10 @@ same sections, the tables, figures and report.
 
 At every grid point of a section with enough shear (:func:`section_points`):
 
-1. the misalignment of the stress deviator with ``D'`` (:mod:`granular_validation.core.tensors`);
+1. the misalignment of the stress deviator with ``D'``, and of the shear traction with the
+   velocity gradient (:mod:`granular_validation.core.tensors`);
 2. the projected ``mu = tr(s D')/(p |D'|)`` (``|D'| = gamma_dot``) against ``I``, and
-   against the plane-shear fit
-   ``mu(I)`` within the point's and the fit's combined error;
+   against the plane-shear fit ``mu(I)`` within the point's and the fit's combined error;
 3. ``N1/p`` and ``N2/p`` in the shear frame;
 4. ``phi`` against the plane-shear ``phi(I)``;
 5. where a point departs: its distances to the walls, the base and the surface in ``d``,
@@ -18,9 +18,8 @@ along the flow between Coulomb walls, on each DEM channel's width, depth and ang
 walls' friction measured in the DEM, the plane-shear Jop-Pouliquen and ``phi(I)`` fits
 (``doc/dem-fits.json``), locally and with the nonlocal fluidity at the amplitude the DEM's
 h_stop asks for (:data:`A_NONLOCAL`), at the glass-bead one (:data:`A_GLASS`) and at a
-weaker one (:data:`A_LOW`); and,
-locally, with the channels' own mu(I) (:func:`channel_fit`), which tells a law's
-coefficients from what a local law cannot do.
+weaker one (:data:`A_LOW`); and, locally, with the channels' own mu(I)
+(:func:`channel_fit`), which tells a law's coefficients from what a local law cannot do.
 """
 
 from __future__ import annotations
@@ -28,7 +27,6 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -40,9 +38,6 @@ from ..core.caseinfo import read_case_settings
 from ..core.run import Variant, run_missing
 from . import calibration, cross_section, runs as dem
 from .tensor_plan import TensorPlan, case_of, section_path
-
-if TYPE_CHECKING:
-    from matplotlib.axes import Axes
 
 FloatArray = npt.NDArray[np.float64]
 
