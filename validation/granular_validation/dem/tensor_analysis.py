@@ -434,6 +434,51 @@ def plot_sections(sections: dict[str, cross_section.Section],
     return path
 
 
+def plot_surface_profiles(sections: dict[str, cross_section.Section],
+                          continuum: dict[str, dict[str, FloatArray]], out: Path,
+                          unsteady: frozenset[str] = frozenset()) -> Path:
+    """For each flow, the velocity across the width at the continuum's top cell centre:
+    the DEM's (interpolated there, with its block error) and every continuum run's but
+    the ``unsteady`` ones (accelerating: named in the panel's title)."""
+    from ..plots import style
+    import matplotlib.pyplot as plt
+    names = list(sections)
+    fig, axes = plt.subplots(1, len(names), figsize=(4.2 * len(names), 3.6), squeeze=False,
+                             layout="constrained")
+    for ax, name in zip(axes[0], names):
+        sec = sections[name]
+        d = sec.d
+        first = next((continuum[k] for k in continuum if k.startswith(f"{name}_")), None)
+        if first is None:
+            ax.set_visible(False)
+            continue
+        z_top = float(first["z"][-1])
+        u = RegularGridInterpolator((sec.z, sec.y), sec.velocity[..., 0], bounds_error=False,
+                                    fill_value=None)
+        e = RegularGridInterpolator((sec.z, sec.y), sec.err.get("u", np.zeros_like(sec.rho)),
+                                    bounds_error=False, fill_value=None)
+        pts = np.stack([np.full(sec.y.size, z_top), sec.y], axis=1)
+        ax.errorbar(sec.y / d, u(pts), yerr=e(pts), fmt="k.", ms=4, label="DEM")
+        skipped = []
+        for k, (tag, *_rest) in enumerate(CONTINUUM_RUNS):
+            con = continuum.get(f"{name}_{tag}")
+            if f"{name}_{tag}" in unsteady:
+                skipped.append(tag)
+            elif con is not None:
+                ax.plot(con["y"] / d, con["u"][-1], f"C{k}-", label=tag)
+        title = f"{name}: z = {z_top / d:.1f} d"
+        if skipped:
+            title += f"\n(accelerating, not drawn: {', '.join(skipped)})"
+        ax.set_title(title, fontsize="small")
+        ax.set_xlabel("y/d")
+        ax.set_ylabel("u [m/s]")
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize="x-small")
+    path = out / "dem-tensor-surface.png"
+    style.save(fig, path)
+    return path
+
+
 def plot_misalignment(sections: dict[str, cross_section.Section],
                       points: dict[str, pd.DataFrame], out: Path) -> Path:
     """Over each section, where sheared: the angle between the stress deviator and D'
@@ -554,6 +599,9 @@ def analyse(out: Path, plan: TensorPlan, processes: int = 2) -> int:
     shear = pd.read_csv(SHEAR_POINTS_FILE) if SHEAR_POINTS_FILE.is_file() else None
     if sections:
         plot_sections(sections, continuum, out)
+        unsteady = frozenset(f"{r['case']}_{r['rheology']}" for _, r in comp_table.iterrows()
+                             if not r["continuum_steady"])
+        plot_surface_profiles(sections, continuum, out, unsteady)
         plot_misalignment(sections, points, out)
         plot_mu_phi(points, fits, shear, out)
     write_report(out, plan, runs, summary, zone_table, comp_table)

@@ -146,7 +146,8 @@ def test_the_reduced_study_runs_every_step(reduced_study):
     assert comp.loc["local", "u_surface_continuum"] > 0
     # the reduced channel has no bulk to fit its own mu(I) to: the other four runs
     assert set(comp.index) == {"local", "nonlocal", "nonlocalGlassA", "nonlocalLowA"}
-    for name in ("dem-tensor-sections", "dem-tensor-misalignment", "dem-tensor-muI"):
+    for name in ("dem-tensor-sections", "dem-tensor-surface", "dem-tensor-misalignment",
+                 "dem-tensor-muI"):
         assert (out / f"{name}.png").stat().st_size > 5000
         assert (out / f"{name}.pdf").is_file()
     text = (out / "dem-tensor.md").read_text()
