@@ -1,13 +1,16 @@
 """Running the LIGGGHTS cases of ``tutorials/dem`` and reducing them to continuum numbers.
 
-Two cases, each an input deck pair (``in.prepare``, then ``in.shear`` or ``in.flow``
+Three cases, each an input deck pair (``in.prepare``, then ``in.shear`` or ``in.flow``
 chunk after chunk) with its parameters in ``settings.lmp`` and the grains' in
 ``tutorials/dem/grains.lmp``:
 
 * ``planeShear``: grains between two rough walls of glued grains, no gravity, the top
   wall moving at an imposed speed under an imposed normal stress P;
 * ``inclinedPlane``: a periodic layer on a rough base of glued grains, gravity tilted by
-  the angle theta.
+  the angle theta;
+* ``channel``: the same layer between two flat frictional side walls, periodic along the
+  flow only, reduced to its cross-section (:func:`channel_section`,
+  :mod:`granular_validation.dem.cross_section`).
 
 A run is a sequence of chunks, each a LIGGGHTS process started from the latest restart
 (``restart/<stage>.<step>.restart``; a killed run resumes from there).  After each chunk
