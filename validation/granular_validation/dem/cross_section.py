@@ -116,14 +116,6 @@ def frame_fields(y: FloatArray, z: FloatArray, positions: FloatArray, velocities
     n = gy.shape[0]
     py, pz = positions[None, :, 1], positions[None, :, 2]
     vol = 4.0 / 3.0 * math.pi * radii ** 3
-    rho = np.empty(n)
-    phi = np.empty(n)
-    mom = np.empty((n, 3))
-    for b in _blocks(n, positions.shape[0]):
-        K = kernel_2d(w, gy[b] - py, gz[b] - pz) / Lx
-        rho[b] = K @ masses
-        phi[b] = K @ vol
-        mom[b] = K @ (masses[:, None] * velocities)
     # the velocity at each grain, for its fluctuation: the same kernel sums at the grains
     q = positions[:, 1:3]
     u_at = np.empty_like(velocities)
@@ -133,9 +125,15 @@ def frame_fields(y: FloatArray, z: FloatArray, positions: FloatArray, velocities
         u_at[b] = (K @ (masses[:, None] * velocities)) / m_sum[:, None]
     fluct = velocities - u_at
     outer = masses[:, None, None] * fluct[:, :, None] * fluct[:, None, :]
+    rho = np.empty(n)
+    phi = np.empty(n)
+    mom = np.empty((n, 3))
     kin = np.empty((n, 3, 3))
     for b in _blocks(n, positions.shape[0]):
         K = kernel_2d(w, gy[b] - py, gz[b] - pz) / Lx
+        rho[b] = K @ masses
+        phi[b] = K @ vol
+        mom[b] = K @ (masses[:, None] * velocities)
         kin[b] = -np.einsum("gk,kab->gab", K, outer)
     branch = x_i - x_j
     branch[:, 0] -= Lx * np.round(branch[:, 0] / Lx)
