@@ -112,10 +112,7 @@ def fit_laws(points: pd.DataFrame) -> dict[str, calibration.Fit]:
 
 
 def fits_json(fits: dict[str, calibration.Fit]) -> dict[str, object]:
-    return {k: {"law": f.law, "params": f.params, "errors": f.errors,
-                "reduced_chi2": f.reduced_chi2, "n_points": f.n_points,
-                "at_bound": f.at_bound}
-            for k, f in fits.items()}
+    return {k: f.as_dict() for k, f in fits.items()}
 
 
 # ---------------------------------------------------------------------------------------
@@ -196,10 +193,11 @@ def continuum_variants(profiles: dict[str, dem.InclineProfiles], fits: dict[str,
     return out
 
 
-def continuum_steady(case: Path) -> bool:
-    """The continuum run's largest velocity changed by less than 1e-3 over its last 20 %."""
+def continuum_steady(case: Path, column: str = "maxMagU") -> bool:
+    """The continuum run's ``column`` of its granular diagnostics (the largest velocity by
+    default) changed by less than 1e-3 over its last 20 %."""
     history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
-    t, u = history["Time"].to_numpy(float), history["maxMagU"].to_numpy(float)
+    t, u = history["Time"].to_numpy(float), history[column].to_numpy(float)
     return bool(steady.is_steady(t, u, 0.2 * t[-1], 1e-3))
 
 

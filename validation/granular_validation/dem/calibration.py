@@ -65,6 +65,18 @@ class Fit:
         """The fitted law at I."""
         return np.asarray(evaluate(self.law, I, self.params), dtype=float)
 
+    def as_dict(self) -> dict[str, object]:
+        """The fit as the calibration's tables write it (``doc/dem-fits.json``)."""
+        return {"law": self.law, "params": self.params, "errors": self.errors,
+                "reduced_chi2": self.reduced_chi2, "n_points": self.n_points,
+                "at_bound": self.at_bound}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, object]) -> "Fit":
+        """A fit read back from :meth:`as_dict` (without its residuals)."""
+        return cls(str(d["law"]), dict(d["params"]), dict(d["errors"]),  # type: ignore[arg-type]
+                   float(d["reduced_chi2"]), int(d["n_points"]), np.array([]))  # type: ignore[arg-type]
+
 
 def evaluate(law: str, I: npt.ArrayLike, params: dict[str, float]) -> FloatArray:
     """A law by name ("JopPouliquen", "extended", "phiLinear") with its parameters."""

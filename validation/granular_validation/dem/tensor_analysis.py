@@ -37,6 +37,7 @@ from ..core import foamio, paths, report, steady
 from ..core.caseinfo import read_case_settings
 from ..core.run import Variant, run_missing
 from . import calibration, cross_section, runs as dem
+from .analysis import continuum_steady
 from .tensor_plan import TensorPlan, case_of, section_path
 
 FloatArray = npt.NDArray[np.float64]
@@ -79,12 +80,7 @@ SECONDARY = 0.02
 def load_fits(path: Path = FITS_FILE) -> dict[str, calibration.Fit]:
     """The Jop-Pouliquen and phi(I) fits of the calibration study."""
     raw = json.loads(Path(path).read_text())
-    out = {}
-    for key in ("JopPouliquen", "phi"):
-        f = raw[key]
-        out[key] = calibration.Fit(f["law"], f["params"], f["errors"], f["reduced_chi2"],
-                                   f["n_points"], np.array([]))
-    return out
+    return {key: calibration.Fit.from_dict(raw[key]) for key in ("JopPouliquen", "phi")}
 
 
 def surface_height(sec: cross_section.Section, fraction: float = 0.5) -> FloatArray:
@@ -255,11 +251,13 @@ def channel_fit(points: dict[str, pd.DataFrame], minimum: int = 20) -> calibrati
 
 def continuum_variants(plan: TensorPlan, runs: pd.DataFrame,
                        sections: dict[str, cross_section.Section],
+                       points: dict[str, pd.DataFrame],
                        fits: dict[str, calibration.Fit],
                        channels: calibration.Fit | None = None) -> list[Variant]:
     """The SSH3D runs of each DEM section (:data:`CONTINUUM_RUNS`): its width, its angle,
-    the DEM walls' friction, phi of the phi(I) fit at the section's median bulk I and the
-    depth that holds the DEM's grains at that phi; the plane-shear Jop-Pouliquen law, or
+    the DEM walls' friction, phi of the phi(I) fit at the median bulk I of the section's
+    ``points`` (:func:`section_points`) and the depth that holds the DEM's grains at that
+    phi; the plane-shear Jop-Pouliquen law, or
     the channels' own (``channels``, :func:`channel_fit`), locally; the nonlocal
     fluidity at three amplitudes."""
     out = []
@@ -268,7 +266,7 @@ def continuum_variants(plan: TensorPlan, runs: pd.DataFrame,
             continue
         row = runs.set_index("name").loc[task.name]
         sec = sections[task.name]
-        pts = section_points(sec, fits)
+        pts = points[task.name]
         sb = pts[pts["sheared"] & pts["bulk"]]
         I_bulk = float(sb["I"].median()) if len(sb) else float(pts.loc[pts["sheared"], "I"].median())
         d = sec.d
@@ -330,13 +328,6 @@ def continuum_section(case: Path) -> dict[str, FloatArray]:
                          / field("pGrain").reshape(nz, ny, nx).mean(axis=2))
     out["phi"] = np.array(float(s["phi"]))
     return out
-
-
-def continuum_steady(case: Path) -> bool:
-    """The continuum run's kinetic energy changed by less than 1e-3 over its last 20 %."""
-    history = foamio.read_time_series(case, "granularDiagnostics", "granularDiagnostics.dat")
-    t, e = history["Time"].to_numpy(float), history["kineticEnergy"].to_numpy(float)
-    return bool(steady.is_steady(t, e, 0.2 * t[-1], 1e-3))
 
 
 def compare(sec: cross_section.Section, con: dict[str, FloatArray], depth: float,
@@ -578,10 +569,8 @@ def analyse(out: Path, plan: TensorPlan, processes: int = 2) -> int:
 
     channels = channel_fit(points) if points else None
     if channels is not None:
-        (out / "channel_fit.json").write_text(json.dumps(
-            {"law": channels.law, "params": channels.params, "errors": channels.errors,
-             "reduced_chi2": channels.reduced_chi2, "n_points": channels.n_points}, indent=1))
-    variants = continuum_variants(plan, runs, sections, fits, channels)
+        (out / "channel_fit.json").write_text(json.dumps(channels.as_dict(), indent=1))
+    variants = continuum_variants(plan, runs, sections, points, fits, channels)
     root = out / "continuum"
     run_missing(CONTINUUM_TUTORIAL, root, variants, processes)
     continuum = {v.name: continuum_section(root / v.name) for v in variants}
@@ -592,7 +581,7 @@ def analyse(out: Path, plan: TensorPlan, processes: int = 2) -> int:
         comp.append({"case": name, "rheology": tag,
                      **compare(sections[name], continuum[v.name], float(depth[name]),
                                points[name]),
-                     "continuum_steady": continuum_steady(root / v.name)})
+                     "continuum_steady": continuum_steady(root / v.name, "kineticEnergy")})
     comp_table = pd.DataFrame(comp)
     comp_table.to_csv(out / "continuum.csv", index=False)
 

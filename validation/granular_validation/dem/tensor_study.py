@@ -47,10 +47,9 @@ def _run_case(task: ChannelTask, root: Path, plan: TensorPlan) -> dict[str, obje
         phi = dem.interior_solid_fraction(sec)
         row.update({"depth": solid / phi, "solid_height": solid, "phi_interior": phi,
                     "mu_wall": mw, "mu_wall_err": mw_err})
-    s = dem.read_series(case)
+    s = dem.incline_series(case)
     row.update({"wall_time": time.monotonic() - start, "cpu_time": dem.loop_time(case),
-                "steps": int(s["step"].iloc[-1]),
-                "t_end": float(dem.incline_series(case)["t_star"].iloc[-1]),
+                "steps": int(s["step"].iloc[-1]), "t_end": float(s["t_star"].iloc[-1]),
                 **task.overrides})
     return row
 
