@@ -783,17 +783,21 @@ def wall_friction(case: DemCase, window: float) -> tuple[float, float]:
 
 
 def channel_frame_fields(case: DemCase, step: int, y: FloatArray, z: FloatArray,
-                         width: float, kernel: float = 0.5) -> "cross_section.FrameFields":
+                         width: float, kernel: float = 0.5,
+                         walls: bool = True) -> "cross_section.FrameFields":
     """One frame of a channel on the cross-section grid: the contacts' tangential forces
     Coulomb-capped (:func:`coulomb_capped`, at ``mup`` between grains and ``muWall`` on
-    the walls), the walls' contacts as branches from the wall (:func:`cross_section.wall_contacts`);
-    the kernel's standard deviation ``kernel`` d."""
+    the walls), the walls' contacts as branches from the wall (:func:`cross_section.wall_contacts`;
+    left out with ``walls=False``, to show what they carry); the kernel's standard
+    deviation ``kernel`` d."""
     s = case.settings
     atoms, contacts = frame(case, step)
     x_i, x_j, f = cg.contact_arrays(contacts, atoms)
     f = coulomb_capped(x_i, x_j, f, s["mup"], atoms.box_lengths)
     wx, wc, wf = cross_section.wall_contacts(atoms, width, CHANNEL_WALLS)
     wf = coulomb_capped(wx, wc, wf, s["muWall"], atoms.box_lengths)
+    if not walls:
+        wx, wc, wf = (np.zeros((0, 3)),) * 3
     moving = atoms.data[atoms.data["type"] != WALL_TYPE]
     Lx = atoms.box_lengths[0]
     if Lx is None:

@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from granular_validation.dem import (coarse_graining as cg, cross_section as cs, runs as dem,
+from granular_validation.dem import (cross_section as cs, runs as dem,
                                    tensor_analysis, tensor_study)
 from granular_validation.dem.tensor_plan import REDUCED, case_of, section_path
 
@@ -48,21 +48,13 @@ def _balance(case: dem.DemCase, with_walls: bool) -> tuple[float, float, float]:
     from the walls, 2.5 d to 4.5 d above the base), over rho g."""
     s = case.settings
     d, W = s["d"], s["W"] * s["d"]
-    atoms, contacts = dem.frame(case, dem.dump_steps(case)[-1])
+    step = dem.dump_steps(case)[-1]
+    atoms, _ = dem.frame(case, step)
     assert np.abs(atoms.array("vx", "vy", "vz")).max() < 1e-6 * math.sqrt(s["g"] * d)
     zb = dem.base_level(atoms)
     y = np.arange(0.0, W + 1e-12, d / 8)
     z = zb + np.arange(1.5 * d, 5 * d, d / 8)
-    x_i, x_j, f = cg.contact_arrays(contacts, atoms)
-    f = dem.coulomb_capped(x_i, x_j, f, s["mup"], atoms.box_lengths)
-    if with_walls:
-        wx, wc, wf = cs.wall_contacts(atoms, W)
-        x_i, x_j, f = np.vstack([x_i, wx]), np.vstack([x_j, wc]), np.vstack([f, wf])
-    mov = atoms.data[atoms.data["type"] != dem.WALL_TYPE]
-    ff = cs.frame_fields(y, z, mov[["x", "y", "z"]].to_numpy(float),
-                         mov[["vx", "vy", "vz"]].to_numpy(float), mov["mass"].to_numpy(float),
-                         mov["radius"].to_numpy(float), atoms.box_lengths[0], 0.5 * d,
-                         x_i, x_j, f)
+    ff = dem.channel_frame_fields(case, step, y, z, W, walls=with_walls)
     sig = ff.kinetic + ff.contact
     g = s["g"]
     res = [np.gradient(sig[..., a, 1], y, axis=1) + np.gradient(sig[..., a, 2], z, axis=0)
